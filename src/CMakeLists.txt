@@ -28,7 +28,10 @@ target_include_directories(d3d8 PUBLIC
 target_link_libraries(d3d8 PRIVATE d3d8cpu_flags PUBLIC Threads::Threads)
 set_target_properties(d3d8 PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  EXPORT_NAME d3d8)
+  EXPORT_NAME d3d8
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/d3d8.exports.map)
+target_link_options(d3d8 PRIVATE
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/d3d8.exports.map")
 
 add_library(d3d8cpu_internal STATIC ${layer_objects})
 target_include_directories(d3d8cpu_internal PUBLIC

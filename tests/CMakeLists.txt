@@ -40,3 +40,17 @@ d3d8cpu_test_folder(image    LIBS d3d8 d3dx8 d3d8cpu_testsupport d3d8cpu_example
 d3d8cpu_test_folder(d3dx     LIBS d3dx8 d3dx8_simd)
 
 add_subdirectory(c)
+
+# The shared libraries export the SDK's names and nothing else.
+if(BUILD_SHARED_LIBS)
+  add_test(NAME exports.d3d8
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:d3d8>
+                   "-DALLOWED=^(Direct3DCreate8|ValidatePixelShader|ValidateVertexShader|IID_[A-Za-z0-9_]+)$"
+                   "-DREQUIRED=Direct3DCreate8;IID_IDirect3DDevice8;IID_IUnknown"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_exports.cmake)
+  add_test(NAME exports.d3dx8
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:d3dx8>
+                   "-DALLOWED=^(D3DX[A-Za-z0-9_]+|IID_[A-Za-z0-9_]+)$"
+                   "-DREQUIRED=D3DXMatrixMultiply;D3DXCreateMatrixStack;IID_ID3DXMatrixStack"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_exports.cmake)
+endif()

@@ -24,4 +24,7 @@ target_compile_definitions(d3dx8 PRIVATE D3D8CPU_BUILDING_LIBRARY)
 target_link_libraries(d3dx8 PUBLIC d3d8 PRIVATE d3d8cpu_flags)
 set_target_properties(d3dx8 PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  EXPORT_NAME d3dx8)
+  EXPORT_NAME d3dx8
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/d3dx8.exports.map)
+target_link_options(d3dx8 PRIVATE
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/d3dx8.exports.map")
