@@ -61,7 +61,10 @@ inline PixelBatch uniformBatch(uint32_t diffuse, uint32_t specular = 0, float fo
     return batch;
 }
 
-inline uint32_t shadeUniform(const PixelState& state, PixelBatch batch, unsigned lane = 0) {
+// The batch is taken by reference and copied here: passing a 64-byte-aligned
+// type by value draws GCC's -Wpsabi note at every call.
+inline uint32_t shadeUniform(const PixelState& state, const PixelBatch& input, unsigned lane = 0) {
+    PixelBatch batch = input;
     PixelShading shading(state);
     shading.shade(batch);
     return colorOf(batch, lane);
