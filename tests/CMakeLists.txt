@@ -36,7 +36,9 @@ d3d8cpu_test_folder(api_internal LIBS d3d8cpu_internal)
 if(NOT TARGET d3d8cpu_example_scenes)
   add_subdirectory(${PROJECT_SOURCE_DIR}/examples/scenes ${CMAKE_BINARY_DIR}/example_scenes)
 endif()
-d3d8cpu_test_folder(image    LIBS d3d8 d3dx8 d3d8cpu_testsupport d3d8cpu_example_scenes)
+# ... and the benchmark scenes (bench/d3d8-bench/), on the reference device and the fast paths.
+include(${PROJECT_SOURCE_DIR}/bench/d3d8-bench/scenes.cmake)
+d3d8cpu_test_folder(image    LIBS d3d8 d3dx8 d3d8cpu_testsupport d3d8cpu_example_scenes d3d8bench_scenes)
 d3d8cpu_test_folder(d3dx     LIBS d3dx8 d3dx8_simd)
 
 add_subdirectory(c)

@@ -27,7 +27,7 @@ TestDevice::TestDevice(const DeviceOptions& options) {
     m_d3d = Direct3DCreate8(D3D_SDK_VERSION);
     if (m_d3d == nullptr) return;
     D3DPRESENT_PARAMETERS parameters = presentParameters(options);
-    m_result = m_d3d->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, nullptr, options.behavior, &parameters,
+    m_result = m_d3d->CreateDevice(D3DADAPTER_DEFAULT, options.deviceType, nullptr, options.behavior, &parameters,
                                    &m_device);
     if (FAILED(m_result)) m_device = nullptr;
 }

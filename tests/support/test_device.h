@@ -20,6 +20,7 @@ struct DeviceOptions {
     D3DMULTISAMPLE_TYPE multiSample = D3DMULTISAMPLE_NONE;
     BOOL windowed = TRUE;  // FALSE: fullscreen in a display mode of the back buffer's size and format
     DWORD behavior = D3DCREATE_SOFTWARE_VERTEXPROCESSING;
+    D3DDEVTYPE deviceType = D3DDEVTYPE_HAL;  // REF: the generic kernels on one thread
 };
 
 // The presentation parameters `options` describe.
