@@ -223,6 +223,8 @@ public:
 
     const D3DCAPS8& caps() const { return m_caps; }
     const D3DDEVICE_CREATION_PARAMETERS& creationParameters() const { return m_creation; }
+    // The renderer's thread count, fixed at creation (D3D8CPU_THREADS).
+    unsigned renderThreads() const { return m_threads; }
     // D3DCREATE_PUREDEVICE: the Get* calls that return state are refused.
     bool isPure() const { return (m_creation.BehaviorFlags & D3DCREATE_PUREDEVICE) != 0; }
 
@@ -273,6 +275,7 @@ private:
     Direct3D8& m_direct3d;
     std::atomic<ULONG> m_refs{1};
     const D3DDEVICE_CREATION_PARAMETERS m_creation;
+    const unsigned m_threads;  // the renderer's threads (device_threads.h)
     D3DCAPS8 m_caps{};
     std::unique_ptr<std::recursive_mutex> m_mutex;
     std::unordered_map<const void*, DeviceObject*> m_objects;

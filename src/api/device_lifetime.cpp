@@ -1,10 +1,13 @@
 // IDirect3DDevice8: construction and destruction, IUnknown, the object
 // registry, the device lock, and the queries about the device itself.
+#include <cstdlib>
+
 #include "api/api_error.h"
 #include "api/base_texture.h"
 #include "api/buffers.h"
 #include "api/caps.h"
 #include "api/device.h"
+#include "api/device_threads.h"
 #include "api/direct3d8.h"
 #include "api/state_block.h"
 #include "api/surface.h"
@@ -13,7 +16,10 @@
 namespace d3d8cpu::api {
 
 Device::Device(Direct3D8& direct3d, const D3DDEVICE_CREATION_PARAMETERS& creation)
-    : m_direct3d(direct3d), m_creation(creation), m_caps(deviceCaps(creation.AdapterOrdinal, creation.DeviceType)) {
+    : m_direct3d(direct3d),
+      m_creation(creation),
+      m_threads(renderThreadOption(creation.DeviceType, std::getenv("D3D8CPU_THREADS"))),
+      m_caps(deviceCaps(creation.AdapterOrdinal, creation.DeviceType)) {
     if (m_creation.BehaviorFlags & D3DCREATE_MULTITHREADED) m_mutex = std::make_unique<std::recursive_mutex>();
     m_direct3d.AddRef();
 }

@@ -135,8 +135,11 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
             unionCodes |= vertices.clipCodes[i];
             intersection &= vertices.clipCodes[i];
         }
+        out.clipCodes = ScreenPrimitives::ClipCodes::Computed;
         out.clipUnion = unionCodes & (clip::kFrustum | clip::kUserPlanes);
         out.clipIntersection = intersection;
+    } else if (!setup.preTransformed) {
+        out.clipCodes = ScreenPrimitives::ClipCodes::Disabled;
     }
 
     out.layout = setup.layout;

@@ -1,9 +1,10 @@
 // One draw, as in the pipeline diagram: geometry, set-up, binning, then each
 // tile's primitives in submission order through rasterisation, pixel shading
-// and the output stage.
+// and the output stage, the tiles shared out among the worker threads.
 #include "pipeline/renderer.h"
 
-#include "pipeline/geometry.h"
+#include <atomic>
+
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/coordinate_wrap.h"
 #include "pipeline/pixel/pixel_shading.h"
@@ -12,6 +13,10 @@
 
 namespace d3d8cpu::pipeline {
 namespace {
+
+// Draws touching at most this many tiles render on the calling thread: waking
+// the workers costs more than the tiles (the small_draws scene).
+constexpr size_t kInlineTiles = 2;
 
 struct PixelStages {
     const PixelShading* shading;
@@ -24,32 +29,67 @@ void shadeAndOutput(void* context, PixelBatch& batch, SampleBatch& samples) {
     stages.output->process(batch, samples);
 }
 
+// What every thread rendering the draw's tiles reads; nothing in it changes
+// while the tiles render.
+struct TileWork {
+    const raster::SetupBuffer& setup;
+    const raster::DrawInterpolation& interpolation;
+    const raster::Bins& bins;
+    const std::vector<uint32_t>& tiles;
+    const DrawCall& draw;
+    const VertexLayout& layout;
+    PixelStages stages;
+    std::atomic<size_t> next{0};
+
+    // Renders tiles until none is left; each thread has its own rasteriser
+    // (all the mutable state of a tile), so a tile is one thread's at a time.
+    void operator()(unsigned) {
+        raster::TileRasterizer rasterizer(setup, interpolation, draw.raster,
+                                          raster::BatchSink{&shadeAndOutput, &stages});
+        raster::fillBatchDefaults(layout, draw.raster.pointSprite, rasterizer.batch());
+        for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < tiles.size();) {
+            const uint32_t tile = tiles[i];
+            rasterizer.renderTile(bins.tileRect(tile), bins.primitives(tile));
+        }
+    }
+};
+
 }  // namespace
 
-void Renderer::draw(const DrawCall& draw) {
-    const OutputState& target = draw.output;
-    if (!target.color || draw.raster.scissor.empty()) return;
+Renderer::Renderer(const RendererOptions& options) : m_reference(options.reference) {
+    const unsigned threads = options.reference ? 1 : options.threads;
+    if (threads > 1) m_pool = std::make_unique<core::WorkerPool>(threads);
+}
 
-    processGeometry(draw, m_primitives);  // vertex and primitive stages
+DrawOutcome Renderer::draw(const DrawCall& draw) {
+    const OutputState& target = draw.output;
+    if (!target.color || draw.raster.scissor.empty()) return {};
+
+    processGeometry(draw, m_primitives, m_geometry);  // vertex and primitive stages
+    const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
     const raster::DrawInterpolation interpolation = raster::makeInterpolation(m_primitives.layout, draw.raster);
     m_setup.clear();
     const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;  // D3DRS_WRAPn
     raster::setupPrimitives(m_primitives, draw.raster, interpolation, m_setup, wrap);
-    if (m_setup.primitives.empty()) return;
+    if (m_setup.primitives.empty()) return outcome;
     m_bins.build(m_setup, target.color.width, target.color.height, draw.raster.samples);
-
-    const PixelShading shading(draw.pixel);  // kernels chosen once per draw
-    const output::OutputStage output(target, m_reference);
-    PixelStages stages{&shading, &output};
-    raster::TileRasterizer tiles(m_setup, interpolation, draw.raster, raster::BatchSink{&shadeAndOutput, &stages});
-    raster::fillBatchDefaults(m_primitives.layout, draw.raster.pointSprite, tiles.batch());
+    m_tiles.clear();
     for (uint32_t tile = 0; tile < m_bins.tileCount(); ++tile) {
-        const auto primitives = m_bins.primitives(tile);
-        if (!primitives.empty()) tiles.renderTile(m_bins.tileRect(tile), primitives);
+        if (!m_bins.primitives(tile).empty()) m_tiles.push_back(tile);
+    }
+
+    const PixelShading shading(draw.pixel);  // kernels chosen once per draw, shared read-only
+    const output::OutputStage output(target, m_reference);
+    TileWork work{m_setup, interpolation, m_bins, m_tiles, draw, m_primitives.layout, {&shading, &output}};
+    if (m_pool && m_tiles.size() > kInlineTiles) {
+        m_pool->run(work);
+    } else {
+        work(0);
     }
 
     target.color.memory->markChanged();
     if (target.depthStencil) target.depthStencil.memory->markChanged();
+    return outcome;
 }
 
 }  // namespace d3d8cpu::pipeline

@@ -1,28 +1,55 @@
 // The software GPU's entry point: renders one frozen draw call, stage after
-// stage, into the render target and depth-stencil buffer it holds.
+// stage, into the render target and depth-stencil buffer it holds, its tiles
+// spread over the renderer's worker threads.
 #pragma once
 
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/worker_pool.h"
 #include "pipeline/draw_call.h"
+#include "pipeline/geometry.h"
 #include "pipeline/raster/bins.h"
 #include "pipeline/raster/primitive_setup.h"
 #include "pipeline/screen_primitives.h"
 
 namespace d3d8cpu::pipeline {
 
+// What a draw reports back to the device: its vertices' clip codes.
+struct DrawOutcome {
+    ScreenPrimitives::ClipCodes clipCodes = ScreenPrimitives::ClipCodes::None;
+    uint32_t clipUnion = 0;
+    uint32_t clipIntersection = 0;
+};
+
+struct RendererOptions {
+    // The generic kernels only (D3DDEVTYPE_REF, and the oracle the fast paths
+    // are tested against); renders on one thread whatever `threads` says.
+    bool reference = false;
+    // Threads rendering tiles, the calling thread included (>= 1). The
+    // picture is the same for any count: each tile is rendered by one thread,
+    // its primitives in submission order.
+    unsigned threads = 1;
+};
+
 class Renderer {
 public:
-    // `reference`: the generic output kernels only (D3DDEVTYPE_REF, and the
-    // oracle the fast paths are tested against).
-    explicit Renderer(bool reference = false) : m_reference(reference) {}
+    explicit Renderer(const RendererOptions& options = {});
 
-    void draw(const DrawCall& draw);
+    unsigned threads() const { return m_pool ? m_pool->participants() : 1; }
+
+    DrawOutcome draw(const DrawCall& draw);
 
 private:
     const bool m_reference;
+    std::unique_ptr<core::WorkerPool> m_pool;  // null with one thread
     // Per-draw working memory, kept from draw to draw.
+    GeometryScratch m_geometry;
     ScreenPrimitives m_primitives;
     raster::SetupBuffer m_setup;
     raster::Bins m_bins;
+    std::vector<uint32_t> m_tiles;  // the tiles with primitives, in order
 };
 
 }  // namespace d3d8cpu::pipeline

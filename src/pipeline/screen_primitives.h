@@ -66,7 +66,11 @@ struct ScreenPrimitives {
     std::vector<uint32_t> points;    // 1 each
 
     // D3DCLIPSTATUS8 of the draw's vertices (D3DCS_* bits): the union and the
-    // intersection of their clip codes, for the device's clip status.
+    // intersection of their clip codes, for the device's clip status, when
+    // `clipCodes` is Computed (D3DRS_CLIPPING on, untransformed vertices).
+    // Disabled: CLIPPING off, which sets the device's status to zero.
+    enum class ClipCodes : uint8_t { None, Computed, Disabled };
+    ClipCodes clipCodes = ClipCodes::None;
     uint32_t clipUnion = 0;
     uint32_t clipIntersection = 0;
 
@@ -77,6 +81,7 @@ struct ScreenPrimitives {
         triangles.clear();
         lines.clear();
         points.clear();
+        clipCodes = ClipCodes::None;
         clipUnion = 0;
         clipIntersection = 0;
     }
