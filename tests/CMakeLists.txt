@@ -36,7 +36,17 @@ d3d8cpu_test_folder(api_internal LIBS d3d8cpu_internal)
 if(NOT TARGET d3d8cpu_example_scenes)
   add_subdirectory(${PROJECT_SOURCE_DIR}/examples/scenes ${CMAKE_BINARY_DIR}/example_scenes)
 endif()
-d3d8cpu_test_folder(image    LIBS d3d8 d3dx8 d3d8cpu_testsupport d3d8cpu_example_scenes)
+# ... and the d3d8-bench scenes (bench/d3d8-bench/), for the thread-determinism test.
+if(NOT TARGET d3d8bench_scenes)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/d3d8-bench ${CMAKE_BINARY_DIR}/d3d8bench_scenes)
+endif()
+d3d8cpu_test_folder(image    LIBS d3d8 d3dx8 d3d8cpu_testsupport d3d8cpu_example_scenes d3d8bench_scenes)
+# Every golden and probe test again with 1, 2 and 8 render threads: the same
+# bits at any thread count (issue 6). The device option is read at CreateDevice.
+foreach(threads 1 2 8)
+  gtest_discover_tests(test_image DISCOVERY_MODE PRE_TEST TEST_PREFIX "threads${threads}."
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT D3D8CPU_THREADS=${threads})
+endforeach()
 d3d8cpu_test_folder(d3dx     LIBS d3dx8 d3dx8_simd)
 
 add_subdirectory(c)

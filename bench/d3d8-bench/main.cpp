@@ -1,8 +1,9 @@
 // d3d8-bench: renders the scenes of SCENES.md through the public Direct3D 8
 // API on a headless device and prints one JSON object per scene, e.g.
 //   {"scene":"fill","width":1024,"height":768,"frames":40,"median_ms":12.3,...}
-// Usage: d3d8-bench [--scene NAME|all] [--width W] [--height H] [--frames N]
-//                   [--min-time S] [--out DIR] [--threads N]
+// Usage: d3d8-bench [--scene NAME[,NAME...]|all] [--width W] [--height H]
+//                   [--frames N] [--min-time S] [--out DIR] [--threads N]
+// --threads N sets the device option D3D8CPU_THREADS before CreateDevice.
 #include <d3d8.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "png_io.h"
@@ -20,12 +22,12 @@
 namespace {
 
 struct Options {
-    std::string scene = "all";
+    std::vector<std::string> scenes;  // empty: all
     UINT width = 1024, height = 768;
     int frames = 20;
     double minTime = 2.0;
     std::string out;
-    int threads = 0;  // 0: the renderer's default
+    int threads = 0;  // 0: the device's default (D3D8CPU_THREADS, else every core)
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -33,7 +35,15 @@ bool parse(int argc, char** argv, Options& o) {
         const std::string a = argv[i];
         auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
         const char* v = nullptr;
-        if (a == "--scene" && (v = value())) o.scene = v;
+        if ((a == "--scene" || a == "--scenes") && (v = value())) {
+            std::string list = v;
+            for (size_t start = 0; start <= list.size();) {
+                const size_t comma = std::min(list.find(',', start), list.size());
+                const std::string name = list.substr(start, comma - start);
+                if (!name.empty() && name != "all") o.scenes.push_back(name);
+                start = comma + 1;
+            }
+        }
         else if (a == "--width" && (v = value())) o.width = UINT(std::atoi(v));
         else if (a == "--height" && (v = value())) o.height = UINT(std::atoi(v));
         else if (a == "--frames" && (v = value())) o.frames = std::atoi(v);
@@ -42,7 +52,7 @@ bool parse(int argc, char** argv, Options& o) {
         else if (a == "--threads" && (v = value())) o.threads = std::atoi(v);
         else return false;
     }
-    return o.width > 0 && o.height > 0 && o.frames > 0;
+    return o.width > 0 && o.height > 0 && o.frames > 0 && o.threads >= 0;
 }
 
 struct Device {
@@ -73,10 +83,14 @@ bool createDevice(const Options& o, Device& d) {
                                          D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp, &d.device));
 }
 
-bool frame(IDirect3DDevice8* device, d3d8bench::Scene& scene) {
+// One frame; `drawMs` receives the time the API thread spent in the scene's
+// draw calls (and the state calls between them).
+bool frame(IDirect3DDevice8* device, d3d8bench::Scene& scene, double* drawMs = nullptr) {
     if (FAILED(device->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0x00202040, 1.0f, 0))) return false;
     if (FAILED(device->BeginScene())) return false;
+    const auto t0 = std::chrono::steady_clock::now();
     const bool drawn = scene.draw(device);
+    if (drawMs) *drawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (FAILED(device->EndScene())) return false;
     return drawn && SUCCEEDED(device->Present(nullptr, nullptr, nullptr, nullptr));
 }
@@ -107,6 +121,20 @@ bool writePicture(IDirect3DDevice8* device, const Options& o, const std::string&
     return ok;
 }
 
+double medianOf(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// The thread count the device takes without --threads: D3D8CPU_THREADS if it
+// is a positive number, else every core.
+int threadsInEffect() {
+    const char* value = std::getenv("D3D8CPU_THREADS");
+    if (value && std::atoi(value) > 0) return std::min(std::atoi(value), 64);
+    return int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 void runScene(const Options& o, const std::string& name) {
     std::printf("{\"scene\":\"%s\",\"width\":%u,\"height\":%u,", name.c_str(), o.width, o.height);
     Device d;
@@ -134,27 +162,29 @@ void runScene(const Options& o, const std::string& name) {
         std::printf("\"skipped\":\"%s\"}\n", why.c_str());
         return;
     }
-    std::vector<double> times;
+    std::vector<double> times, drawTimes;
     const auto start = std::chrono::steady_clock::now();
     while (int(times.size()) < o.frames ||
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < o.minTime) {
         const auto t0 = std::chrono::steady_clock::now();
-        frame(d.device, *scene);
+        double drawMs = 0;
+        frame(d.device, *scene, &drawMs);
         times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        drawTimes.push_back(drawMs);
     }
-    std::sort(times.begin(), times.end());
     const size_t n = times.size();
-    const double median = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+    const double median = medianOf(times);
     std::printf("\"frames\":%zu,\"median_ms\":%.3f,", n, median);
     if (scene->pixels() > 0) {
         std::printf("\"mpix_per_s\":%.1f,", scene->pixels() / (median * 1e3));
     } else {
         std::printf("\"mpix_per_s\":null,");
     }
-    // The renderer has one thread so far; --threads is recorded, not applied.
-    std::printf("\"triangles\":%ld,\"threads\":1", scene->triangles());
-    if (o.threads > 1) std::printf(",\"threads_requested\":%d", o.threads);
-    std::printf("}\n");
+    // API-thread time per draw call: the median frame's draw section over the
+    // frame's draw calls (with immediate rendering it includes the rendering).
+    std::printf("\"triangles\":%ld,\"draw_calls\":%ld,\"api_us_per_draw\":%.3f,\"threads\":%d}\n",
+                scene->triangles(), scene->drawCalls(), medianOf(drawTimes) * 1e3 / double(scene->drawCalls()),
+                o.threads > 0 ? o.threads : threadsInEffect());
     std::fflush(stdout);
     if (!o.out.empty() && !writePicture(d.device, o, name)) std::fprintf(stderr, "d3d8-bench: cannot write %s.png\n", name.c_str());
 }
@@ -165,17 +195,21 @@ int main(int argc, char** argv) {
     Options o;
     if (!parse(argc, argv, o)) {
         std::fprintf(stderr,
-                     "usage: d3d8-bench [--scene NAME|all] [--width W] [--height H] [--frames N] [--min-time S] "
-                     "[--out DIR] [--threads N]\n");
+                     "usage: d3d8-bench [--scene NAME[,NAME...]|all] [--width W] [--height H] [--frames N] "
+                     "[--min-time S] [--out DIR] [--threads N]\n");
         return 2;
     }
     const auto& names = d3d8bench::sceneNames();
-    if (o.scene != "all" && std::find(names.begin(), names.end(), o.scene) == names.end()) {
-        std::fprintf(stderr, "d3d8-bench: unknown scene %s\n", o.scene.c_str());
-        return 2;
+    for (const std::string& scene : o.scenes) {
+        if (std::find(names.begin(), names.end(), scene) == names.end()) {
+            std::fprintf(stderr, "d3d8-bench: unknown scene %s\n", scene.c_str());
+            return 2;
+        }
     }
+    // The device option, read by CreateDevice.
+    if (o.threads > 0) setenv("D3D8CPU_THREADS", std::to_string(o.threads).c_str(), 1);
     for (const std::string& name : names) {
-        if (o.scene == "all" || o.scene == name) runScene(o, name);
+        if (o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), name) != o.scenes.end()) runScene(o, name);
     }
     return 0;
 }

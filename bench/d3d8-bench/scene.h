@@ -19,6 +19,8 @@ public:
     // The draws of one frame; false if a call failed.
     virtual bool draw(IDirect3DDevice8* device) = 0;
     virtual long triangles() const = 0;
+    // Draw calls per frame (the divisor of api_us_per_draw).
+    virtual long drawCalls() const = 0;
     // SCENES.md's pixels covered per frame, 0 where it lists none.
     virtual double pixels() const { return 0; }
     // Whether the scene samples textures (checked with texturesRender()).

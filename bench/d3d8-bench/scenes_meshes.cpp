@@ -81,6 +81,7 @@ public:
         }
     }
     long triangles() const override { return long(m_triangles) * long(m_worlds.size()); }
+    long drawCalls() const override { return long(m_worlds.size()); }
     bool draw(IDirect3DDevice8* device) override {
         if (FAILED(device->SetStreamSource(0, m_vb, m_stride)) || FAILED(device->SetIndices(m_ib, 0))) return false;
         for (const D3DXMATRIX& world : m_worlds) {

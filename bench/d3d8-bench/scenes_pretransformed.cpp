@@ -42,6 +42,7 @@ public:
                SUCCEEDED(device->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, m_vertices, 0, m_triangles));
     }
     long triangles() const override { return long(m_triangles); }
+    long drawCalls() const override { return 1; }
 
 protected:
     IDirect3DVertexBuffer8* m_vb = nullptr;
@@ -148,6 +149,7 @@ public:
         return true;
     }
     long triangles() const override { return long(m_quads.size() / 2); }
+    long drawCalls() const override { return long(m_quads.size() / 4); }
     double pixels() const override { return 20000.0 * 64; }
 
 private:
