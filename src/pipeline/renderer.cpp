@@ -4,6 +4,7 @@
 #include "pipeline/renderer.h"
 
 #include <atomic>
+#include <span>
 
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/coordinate_wrap.h"
@@ -35,7 +36,7 @@ struct TileWork {
     const raster::SetupBuffer& setup;
     const raster::DrawInterpolation& interpolation;
     const raster::Bins& bins;
-    const std::vector<uint32_t>& tiles;
+    std::span<const uint32_t> tiles;
     const DrawCall& draw;
     const VertexLayout& layout;
     PixelStages stages;
@@ -73,15 +74,11 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     raster::setupPrimitives(m_primitives, draw.raster, interpolation, m_setup, wrap);
     if (m_setup.primitives.empty()) return outcome;
     m_bins.build(m_setup, target.color.width, target.color.height, draw.raster.samples);
-    m_tiles.clear();
-    for (uint32_t tile = 0; tile < m_bins.tileCount(); ++tile) {
-        if (!m_bins.primitives(tile).empty()) m_tiles.push_back(tile);
-    }
 
     const PixelShading shading(draw.pixel);  // kernels chosen once per draw, shared read-only
     const output::OutputStage output(target, m_reference);
-    TileWork work{m_setup, interpolation, m_bins, m_tiles, draw, m_primitives.layout, {&shading, &output}};
-    if (m_pool && m_tiles.size() > kInlineTiles) {
+    TileWork work{m_setup, interpolation, m_bins, m_bins.activeTiles(), draw, m_primitives.layout, {&shading, &output}};
+    if (m_pool && m_bins.activeTiles().size() > kInlineTiles) {
         m_pool->run(work);
     } else {
         work(0);

@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
 
 #include "core/worker_pool.h"
 #include "pipeline/draw_call.h"
@@ -49,7 +48,6 @@ private:
     ScreenPrimitives m_primitives;
     raster::SetupBuffer m_setup;
     raster::Bins m_bins;
-    std::vector<uint32_t> m_tiles;  // the tiles with primitives, in order
 };
 
 }  // namespace d3d8cpu::pipeline

@@ -45,22 +45,57 @@ void Bins::forEachTile(const PrimitiveSetup& p, int32_t reach, Visit&& visit) co
 }
 
 void Bins::build(const SetupBuffer& setup, uint32_t width, uint32_t height, uint32_t samples) {
+    const uint32_t tilesX = (width + kTileSize - 1) >> kTileShift, tilesY = (height + kTileSize - 1) >> kTileShift;
+    if (tilesX != m_tilesX || tilesY != m_tilesY) {
+        m_tilesX = tilesX;
+        m_tilesY = tilesY;
+        m_counts.assign(tileCount(), 0);
+        m_starts.assign(tileCount(), 0);
+    } else {
+        for (int32_t ty = m_spanY0; ty <= m_spanY1; ++ty)
+            std::fill_n(m_counts.begin() + ty * m_tilesX + m_spanX0, m_spanX1 - m_spanX0 + 1, 0u);
+    }
     m_width = width;
     m_height = height;
-    m_tilesX = (width + kTileSize - 1) >> kTileShift;
-    m_tilesY = (height + kTileSize - 1) >> kTileShift;
-    const int32_t reach = samples > 1 ? 1 : 0;
-    m_offsets.assign(tileCount() + 1, 0);
+    m_active.clear();
+    m_spanX0 = m_spanY0 = 0;
+    m_spanX1 = m_spanY1 = -1;
+    if (setup.primitives.empty()) {
+        m_indices.clear();
+        return;
+    }
+    PixelRect span = setup.primitives.front().bounds;
     for (const PrimitiveSetup& p : setup.primitives) {
-        forEachTile(p, reach, [&](uint32_t tile) { ++m_offsets[tile + 1]; });
+        span.left = std::min(span.left, p.bounds.left);
+        span.top = std::min(span.top, p.bounds.top);
+        span.right = std::max(span.right, p.bounds.right);
+        span.bottom = std::max(span.bottom, p.bounds.bottom);
     }
-    for (uint32_t t = 0; t < tileCount(); ++t) m_offsets[t + 1] += m_offsets[t];
-    m_indices.resize(m_offsets[tileCount()]);
-    std::vector<uint32_t>& cursor = m_cursor;
-    cursor.assign(m_offsets.begin(), m_offsets.end() - 1);
+    m_spanX0 = span.left >> kTileShift;
+    m_spanY0 = span.top >> kTileShift;
+    m_spanX1 = (span.right - 1) >> kTileShift;
+    m_spanY1 = (span.bottom - 1) >> kTileShift;
+
+    const int32_t reach = samples > 1 ? 1 : 0;
+    for (const PrimitiveSetup& p : setup.primitives) {
+        forEachTile(p, reach, [&](uint32_t tile) { ++m_counts[tile]; });
+    }
+    uint32_t total = 0;
+    for (int32_t ty = m_spanY0; ty <= m_spanY1; ++ty) {
+        for (int32_t tx = m_spanX0; tx <= m_spanX1; ++tx) {
+            const uint32_t tile = uint32_t(ty) * m_tilesX + uint32_t(tx);
+            if (m_counts[tile] == 0) continue;
+            m_active.push_back(tile);
+            m_starts[tile] = total;
+            total += m_counts[tile];
+        }
+    }
+    m_indices.resize(total);
     for (uint32_t i = 0; i < setup.primitives.size(); ++i) {
-        forEachTile(setup.primitives[i], reach, [&](uint32_t tile) { m_indices[cursor[tile]++] = i; });
+        forEachTile(setup.primitives[i], reach, [&](uint32_t tile) { m_indices[m_starts[tile]++] = i; });
     }
+    // Back from the cursors to the starts.
+    for (uint32_t tile : m_active) m_starts[tile] -= m_counts[tile];
 }
 
 }  // namespace d3d8cpu::pipeline::raster

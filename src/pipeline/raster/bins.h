@@ -24,17 +24,25 @@ public:
     uint32_t tileCount() const { return m_tilesX * m_tilesY; }
     PixelRect tileRect(uint32_t tile) const;
     std::span<const uint32_t> primitives(uint32_t tile) const {
-        return {m_indices.data() + m_offsets[tile], m_offsets[tile + 1] - m_offsets[tile]};
+        return m_counts[tile] == 0 ? std::span<const uint32_t>{}
+                                   : std::span<const uint32_t>{m_indices.data() + m_starts[tile], m_counts[tile]};
     }
+    // The tiles with at least one primitive, in row order.
+    std::span<const uint32_t> activeTiles() const { return m_active; }
 
 private:
     template <class Visit>
     void forEachTile(const PrimitiveSetup& p, int32_t reach, Visit&& visit) const;
 
+    // The work of a build is proportional to the tiles its primitives'
+    // bounds span, not to the target's tile count (small draws touch one or
+    // two tiles): m_counts is zero outside the last build's span.
     uint32_t m_width = 0, m_height = 0, m_tilesX = 0, m_tilesY = 0;
-    std::vector<uint32_t> m_offsets;  // tileCount() + 1 entries
+    int32_t m_spanX0 = 0, m_spanY0 = 0, m_spanX1 = -1, m_spanY1 = -1;  // inclusive tile span
+    std::vector<uint32_t> m_counts;   // primitives per tile (tileCount() entries)
+    std::vector<uint32_t> m_starts;   // first index of each active tile in m_indices, then the placement cursor
+    std::vector<uint32_t> m_active;
     std::vector<uint32_t> m_indices;
-    std::vector<uint32_t> m_cursor;   // placement scratch, kept to avoid reallocation
 };
 
 }  // namespace d3d8cpu::pipeline::raster
