@@ -29,6 +29,7 @@ class Renderer;
 namespace d3d8cpu::api {
 
 class Direct3D8;
+class SampledTextureCache;
 class Surface;
 class SwapChain;
 class StateBlock;
@@ -300,6 +301,10 @@ private:
     // the software renderer (made by the first draw; shared_ptr so that this
     // header needs no pipeline types)
     std::shared_ptr<pipeline::Renderer> m_renderer;
+    // Sampled views of the bound textures, reused from draw to draw.
+    std::unique_ptr<SampledTextureCache> m_sampledTextures;
+    // The UP draws' copies of the user arrays, reused while no draw holds them.
+    mutable std::shared_ptr<std::vector<uint8_t>> m_userVertexCopy, m_userIndexCopy;
     std::unique_ptr<Surface> m_autoDepthStencil;
     std::vector<std::unique_ptr<Surface>> m_orphans;
     bool m_notReset = false;

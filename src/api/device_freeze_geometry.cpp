@@ -101,18 +101,26 @@ size_t vertexExtent(const VertexInputLayout& layout, unsigned stream) {
     return extent;
 }
 
+// `bytes` of user memory copied into `buffer`, which is reused while no
+// frozen draw holds it (no allocation per draw in the steady state).
+const uint8_t* copyUserBytes(const uint8_t* data, size_t bytes, std::shared_ptr<std::vector<uint8_t>>& buffer) {
+    if (!buffer || buffer.use_count() != 1) buffer = std::make_shared<std::vector<uint8_t>>();
+    buffer->assign(data, data + bytes);
+    return buffer->data();
+}
+
 // A copy of `count` vertices of user memory (the application's array is only
 // valid during the call); the last vertex is copied only as far as its
 // elements reach, so that nothing past the array is read.
-StreamInput copyUserVertices(const uint8_t* data, UINT stride, UINT count, size_t extent) {
+StreamInput copyUserVertices(const uint8_t* data, UINT stride, UINT count, size_t extent,
+                             std::shared_ptr<std::vector<uint8_t>>& buffer) {
     StreamInput s;
     if (count == 0 || extent == 0) return s;
     const size_t bytes = size_t(count - 1) * stride + extent;
-    auto copy = std::make_shared<std::vector<uint8_t>>(data, data + bytes);
-    s.data = copy->data();
-    s.size = copy->size();
+    s.data = copyUserBytes(data, bytes, buffer);
+    s.size = bytes;
     s.stride = stride;
-    s.keepAlive = std::move(copy);
+    s.keepAlive = buffer;
     return s;
 }
 
@@ -147,10 +155,10 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
             // test_drawindexedprimitiveup): copy MinVertexIndex .. + NumVertices
             // and shift the indices back by MinVertexIndex.
             in.streams[0] = copyUserVertices(bytes + size_t(request.firstVertex) * request.userStride, request.userStride,
-                                             request.vertexCount, extent);
+                                             request.vertexCount, extent, m_userVertexCopy);
             in.baseVertexIndex = -int64_t(request.firstVertex);
         } else {
-            in.streams[0] = copyUserVertices(bytes, request.userStride, request.vertexCount, extent);
+            in.streams[0] = copyUserVertices(bytes, request.userStride, request.vertexCount, extent, m_userVertexCopy);
         }
     } else {
         for (unsigned s = 0; s < kMaxStreams; ++s) {
@@ -183,10 +191,9 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
         if (request.userIndices) {
             ii.indexSize = request.userIndexFormat == D3DFMT_INDEX32 ? 4 : 2;
             const auto* bytes = static_cast<const uint8_t*>(request.userIndices);
-            auto copy = std::make_shared<std::vector<uint8_t>>(bytes, bytes + indices * ii.indexSize);
-            ii.data = copy->data();
+            ii.data = copyUserBytes(bytes, indices * ii.indexSize, m_userIndexCopy);
             ii.count = indices;
-            ii.keepAlive = std::move(copy);
+            ii.keepAlive = m_userIndexCopy;
         } else if (st.indices) {
             const IndexBuffer& ib = *st.indices.get();
             ii.indexSize = uint8_t(ib.indexSize());

@@ -5,6 +5,7 @@
 
 #include "api/base_texture.h"
 #include "api/device.h"
+#include "api/sampled_texture_cache.h"
 #include "format/argb8.h"
 #include "pipeline/draw_call.h"
 
@@ -76,46 +77,6 @@ FogBlendMode tableFogOf(DWORD mode) {
     case D3DFOG_LINEAR: return FogBlendMode::TableLinear;
     default: return FogBlendMode::None;
     }
-}
-
-pipeline::TextureType textureTypeOf(D3DRESOURCETYPE type) {
-    switch (type) {
-    case D3DRTYPE_TEXTURE: return pipeline::TextureType::Texture2D;
-    case D3DRTYPE_CUBETEXTURE: return pipeline::TextureType::Cube;
-    case D3DRTYPE_VOLUMETEXTURE: return pipeline::TextureType::Volume;
-    default: return pipeline::TextureType::None;
-    }
-}
-
-// What a draw samples of a bound texture: each face's and level's memory as
-// the draw must read it (a MANAGED texture brings its device copy up to date
-// first), shared so that the draw keeps it alive.
-std::shared_ptr<const pipeline::SampledTexture> sampledTextureOf(BaseTexture& texture) {
-    const pipeline::TextureType type = textureTypeOf(texture.type());
-    if (type == pipeline::TextureType::None) return nullptr;
-    texture.prepareForDraw();
-    auto sampled = std::make_shared<pipeline::SampledTexture>();
-    sampled->type = type;
-    sampled->format = &texture.formatInfo();
-    sampled->levelCount = texture.levelCount();
-    sampled->faceCount = texture.faceCount();
-    sampled->levels.reserve(size_t(sampled->levelCount) * sampled->faceCount);
-    for (UINT face = 0; face < sampled->faceCount; ++face) {
-        for (UINT level = 0; level < sampled->levelCount; ++level) {
-            const SurfaceStorage storage = texture.sampledStorage(face, level);
-            const format::SurfaceLayout& layout = texture.levelLayout(level);
-            pipeline::TextureLevel view;
-            view.memory = storage.memory;
-            view.offset = storage.offset;
-            view.pitch = storage.pitch;
-            view.slicePitch = storage.slicePitch;
-            view.width = layout.width;
-            view.height = layout.height;
-            view.depth = layout.depth;
-            sampled->levels.push_back(std::move(view));
-        }
-    }
-    return sampled;
 }
 
 bool isPaletteFormat(const format::FormatInfo& info) { return info.kind == format::FormatKind::Palette; }
@@ -222,7 +183,9 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
             passThroughWithoutTexture(stage.alphaOp, stage.alphaArg);
         }
         if (!bound || cascadeEnded) continue;
-        stage.texture = sampledTextureOf(*bound);
+        // A MANAGED texture brings its device copy up to date first.
+        bound->prepareForDraw();
+        stage.texture = m_sampledTextures->view(*bound);
         // SetLOD of a MANAGED texture and MAXMIPLEVEL both limit the most detailed level.
         sampler.maxMipLevel = std::max<DWORD>(sampler.maxMipLevel, bound->lod());
         if (stage.texture && isPaletteFormat(*stage.texture->format)) {

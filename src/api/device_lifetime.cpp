@@ -9,6 +9,7 @@
 #include "api/device.h"
 #include "api/device_threads.h"
 #include "api/direct3d8.h"
+#include "api/sampled_texture_cache.h"
 #include "api/state_block.h"
 #include "api/surface.h"
 #include "api/swap_chain.h"
@@ -19,7 +20,8 @@ Device::Device(Direct3D8& direct3d, const D3DDEVICE_CREATION_PARAMETERS& creatio
     : m_direct3d(direct3d),
       m_creation(creation),
       m_threads(renderThreadOption(creation.DeviceType, std::getenv("D3D8CPU_THREADS"))),
-      m_caps(deviceCaps(creation.AdapterOrdinal, creation.DeviceType)) {
+      m_caps(deviceCaps(creation.AdapterOrdinal, creation.DeviceType)),
+      m_sampledTextures(std::make_unique<SampledTextureCache>()) {
     if (m_creation.BehaviorFlags & D3DCREATE_MULTITHREADED) m_mutex = std::make_unique<std::recursive_mutex>();
     m_direct3d.AddRef();
 }
@@ -67,6 +69,7 @@ void Device::forgetObject(DeviceObject& object) {
     if (object.m_registryKey == nullptr) return;
     auto guard = lock();
     m_objects.erase(object.m_registryKey);
+    m_sampledTextures->forget(&object);
 }
 
 DeviceObject* Device::findObject(const void* pointer) const {
