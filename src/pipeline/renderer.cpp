@@ -15,9 +15,20 @@
 namespace d3d8cpu::pipeline {
 namespace {
 
-// Draws touching at most this many tiles render on the calling thread: waking
-// the workers costs more than the tiles (the small_draws scene).
-constexpr size_t kInlineTiles = 2;
+// Draws whose primitives' bounds cover at most this many pixels in all render
+// on the calling thread: waking the workers (a few microseconds) costs more
+// than such tiles take (the small_draws scene, whose 8x8 quads straddle tile
+// corners now and then).
+constexpr int64_t kInlinePixels = 2 * int64_t(raster::kTileSize) * raster::kTileSize;
+
+int64_t boundsArea(const raster::SetupBuffer& setup, int64_t limit) {
+    int64_t area = 0;
+    for (const raster::PrimitiveSetup& p : setup.primitives) {
+        area += int64_t(p.bounds.right - p.bounds.left) * (p.bounds.bottom - p.bounds.top);
+        if (area > limit) break;
+    }
+    return area;
+}
 
 struct PixelStages {
     const PixelShading* shading;
@@ -78,7 +89,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     const PixelShading shading(draw.pixel);  // kernels chosen once per draw, shared read-only
     const output::OutputStage output(target, m_reference);
     TileWork work{m_setup, interpolation, m_bins, m_bins.activeTiles(), draw, m_primitives.layout, {&shading, &output}};
-    if (m_pool && m_bins.activeTiles().size() > kInlineTiles) {
+    if (m_pool && m_bins.activeTiles().size() > 1 && boundsArea(m_setup, kInlinePixels) > kInlinePixels) {
         m_pool->run(work);
     } else {
         work(0);
