@@ -29,6 +29,7 @@ class Renderer;
 namespace d3d8cpu::api {
 
 class Direct3D8;
+class SampledTextureCache;
 class Surface;
 class SwapChain;
 class StateBlock;
@@ -223,6 +224,8 @@ public:
 
     const D3DCAPS8& caps() const { return m_caps; }
     const D3DDEVICE_CREATION_PARAMETERS& creationParameters() const { return m_creation; }
+    // The renderer's thread count, fixed at creation (D3D8CPU_THREADS).
+    unsigned renderThreads() const { return m_threads; }
     // D3DCREATE_PUREDEVICE: the Get* calls that return state are refused.
     bool isPure() const { return (m_creation.BehaviorFlags & D3DCREATE_PUREDEVICE) != 0; }
 
@@ -273,6 +276,7 @@ private:
     Direct3D8& m_direct3d;
     std::atomic<ULONG> m_refs{1};
     const D3DDEVICE_CREATION_PARAMETERS m_creation;
+    const unsigned m_threads;  // the renderer's threads (device_threads.h)
     D3DCAPS8 m_caps{};
     std::unique_ptr<std::recursive_mutex> m_mutex;
     std::unordered_map<const void*, DeviceObject*> m_objects;
@@ -297,6 +301,10 @@ private:
     // the software renderer (made by the first draw; shared_ptr so that this
     // header needs no pipeline types)
     std::shared_ptr<pipeline::Renderer> m_renderer;
+    // Sampled views of the bound textures, reused from draw to draw.
+    std::unique_ptr<SampledTextureCache> m_sampledTextures;
+    // The UP draws' copies of the user arrays, reused while no draw holds them.
+    mutable std::shared_ptr<std::vector<uint8_t>> m_userVertexCopy, m_userIndexCopy;
     std::unique_ptr<Surface> m_autoDepthStencil;
     std::vector<std::unique_ptr<Surface>> m_orphans;
     bool m_notReset = false;

@@ -1,11 +1,15 @@
 // IDirect3DDevice8: construction and destruction, IUnknown, the object
 // registry, the device lock, and the queries about the device itself.
+#include <cstdlib>
+
 #include "api/api_error.h"
 #include "api/base_texture.h"
 #include "api/buffers.h"
 #include "api/caps.h"
 #include "api/device.h"
+#include "api/device_threads.h"
 #include "api/direct3d8.h"
+#include "api/sampled_texture_cache.h"
 #include "api/state_block.h"
 #include "api/surface.h"
 #include "api/swap_chain.h"
@@ -13,7 +17,11 @@
 namespace d3d8cpu::api {
 
 Device::Device(Direct3D8& direct3d, const D3DDEVICE_CREATION_PARAMETERS& creation)
-    : m_direct3d(direct3d), m_creation(creation), m_caps(deviceCaps(creation.AdapterOrdinal, creation.DeviceType)) {
+    : m_direct3d(direct3d),
+      m_creation(creation),
+      m_threads(renderThreadOption(creation.DeviceType, std::getenv("D3D8CPU_THREADS"))),
+      m_caps(deviceCaps(creation.AdapterOrdinal, creation.DeviceType)),
+      m_sampledTextures(std::make_unique<SampledTextureCache>()) {
     if (m_creation.BehaviorFlags & D3DCREATE_MULTITHREADED) m_mutex = std::make_unique<std::recursive_mutex>();
     m_direct3d.AddRef();
 }
@@ -61,6 +69,7 @@ void Device::forgetObject(DeviceObject& object) {
     if (object.m_registryKey == nullptr) return;
     auto guard = lock();
     m_objects.erase(object.m_registryKey);
+    m_sampledTextures->forget(&object);
 }
 
 DeviceObject* Device::findObject(const void* pointer) const {
