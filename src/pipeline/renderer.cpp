@@ -4,6 +4,7 @@
 #include "pipeline/renderer.h"
 
 #include "pipeline/geometry.h"
+#include "pipeline/kernels/fused_fill.h"
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/coordinate_wrap.h"
 #include "pipeline/pixel/pixel_shading.h"
@@ -43,6 +44,8 @@ void Renderer::draw(const DrawCall& draw) {
     PixelStages stages{&shading, &output};
     raster::TileRasterizer tiles(m_setup, interpolation, draw.raster, raster::BatchSink{&shadeAndOutput, &stages});
     raster::fillBatchDefaults(m_primitives.layout, draw.raster.pointSprite, tiles.batch());
+    const auto fused = kernels::FusedFill::choose(draw, interpolation, m_reference);  // none: the batch path
+    if (fused) tiles.setFusedFill(&*fused);
     for (uint32_t tile = 0; tile < m_bins.tileCount(); ++tile) {
         const auto primitives = m_bins.primitives(tile);
         if (!primitives.empty()) tiles.renderTile(m_bins.tileRect(tile), primitives);

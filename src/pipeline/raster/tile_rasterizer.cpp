@@ -9,6 +9,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "pipeline/kernels/fused_fill.h"
 #include "pipeline/raster/batch_interpolator.h"
 
 namespace d3d8cpu::pipeline::raster {
@@ -119,6 +120,10 @@ void TileRasterizer::renderTile(const PixelRect& tile, std::span<const uint32_t>
         const PixelRect r{std::max(p.bounds.left, tile.left), std::max(p.bounds.top, tile.top),
                           std::min(p.bounds.right, tile.right), std::min(p.bounds.bottom, tile.bottom)};
         if (r.empty()) continue;
+        if (m_fused && p.kind == PrimitiveKind::Triangle) {
+            m_fused->triangle(p, &m_setup.planes[p.planes], r);
+            continue;
+        }
         m_primitive = &p;
         m_layout = p.kind == PrimitiveKind::Rectangle ? &m_interpolation.points : &m_interpolation.polygons;
         switch (p.kind) {

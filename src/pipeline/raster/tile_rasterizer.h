@@ -13,6 +13,10 @@
 #include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
 
+namespace d3d8cpu::pipeline::kernels {
+class FusedFill;
+}
+
 namespace d3d8cpu::pipeline::raster {
 
 // Called once per batch (16 lanes); lanes without coverage are helper pixels
@@ -29,6 +33,10 @@ public:
 
     // The batch whose attribute defaults (fillBatchDefaults) persist between batches.
     PixelBatch& batch() { return m_batch; }
+
+    // Triangles go to `fused` (the draw's fused colour fill, shared read-only
+    // by every worker) instead of the batches; null: the batch path.
+    void setFusedFill(const kernels::FusedFill* fused) { m_fused = fused; }
 
     void renderTile(const PixelRect& tile, std::span<const uint32_t> primitives);
 
@@ -48,6 +56,7 @@ private:
     const DrawInterpolation& m_interpolation;
     const RasterState& m_state;
     BatchSink m_sink;
+    const kernels::FusedFill* m_fused = nullptr;
 
     const PrimitiveSetup* m_primitive = nullptr;
     const InterpolationLayout* m_layout = nullptr;

@@ -1,0 +1,161 @@
+// Choosing the fused colour fill for a draw (the state key), and preparing
+// each triangle's plain kernel data: edges that cross the tile, the diffuse
+// planes, the kernel for its interpolation mode.
+#include "pipeline/kernels/fused_fill.h"
+
+#include <algorithm>
+#include <cstddef>
+
+#include "pipeline/output/output_stage.h"
+
+namespace d3d8cpu::pipeline::kernels {
+namespace {
+
+bool isDiffuseOrCurrent(const StageArg& arg) {
+    return (arg.source == ArgSource::Diffuse || arg.source == ArgSource::Current) && !arg.complement &&
+           !arg.alphaReplicate;
+}
+
+// SELECTARG1 / SELECTARG2 of DIFFUSE or CURRENT: the stage passes on the
+// (saturated) diffuse value, since CURRENT starts as diffuse.
+bool selectsDiffuse(TextureOp op, const StageArg (&args)[3]) {
+    if (op == TextureOp::SelectArg1) return isDiffuseOrCurrent(args[1]);
+    if (op == TextureOp::SelectArg2) return isDiffuseOrCurrent(args[2]);
+    return false;
+}
+
+// Whether the cascade's result is the saturated diffuse colour and alpha
+// (saturation is what the output stage applies anyway), with no specular
+// add and no fog.
+bool shadesDiffuse(const PixelState& pixel) {
+    if (pixel.specularEnable || pixel.fog.mode != FogBlendMode::None) return false;
+    for (const TextureStage& stage : pixel.stages) {
+        if (stage.colorOp == TextureOp::Disable) break;
+        if (stage.resultToTemp || !selectsDiffuse(stage.colorOp, stage.colorArg)) return false;
+        // ALPHAOP DISABLE keeps the current alpha, which is the diffuse alpha.
+        if (stage.alphaOp != TextureOp::Disable && !selectsDiffuse(stage.alphaOp, stage.alphaArg)) return false;
+    }
+    return true;
+}
+
+bool isArgb8888(const format::FormatInfo& info, bool& hasAlpha) {
+    using format::Channel;
+    if (info.blockBytes != 4 || format::channelMask(info, Channel::Red) != 0x00FF0000u ||
+        format::channelMask(info, Channel::Green) != 0x0000FF00u ||
+        format::channelMask(info, Channel::Blue) != 0x000000FFu) {
+        return false;
+    }
+    const uint32_t alpha = format::channelMask(info, Channel::Alpha);
+    hasAlpha = alpha == 0xFF000000u;
+    return hasAlpha || alpha == 0;
+}
+
+bool blendKey(const OutputState& st, FusedBlend& blend) {
+    blend = FusedBlend::Off;
+    if (!st.blend) return true;
+    if (st.blendOp != BlendOp::Add) return false;
+    if (st.srcBlend == BlendFactor::SrcAlpha && st.destBlend == BlendFactor::InvSrcAlpha) {
+        blend = FusedBlend::SrcAlphaInvSrcAlpha;
+    } else if (st.srcBlend == BlendFactor::SrcAlpha && st.destBlend == BlendFactor::One) {
+        blend = FusedBlend::SrcAlphaOne;
+    } else if (st.srcBlend == BlendFactor::One && st.destBlend == BlendFactor::One) {
+        blend = FusedBlend::OneOne;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+uint16_t diffuseTarget(unsigned channel) {
+    return static_cast<uint16_t>((offsetof(PixelBatch, diffuse) + channel * sizeof(float) * kBatchPixels) /
+                                 sizeof(float));
+}
+
+bool hasAvx2() {
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    return avx2;
+}
+
+}  // namespace
+
+std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::DrawInterpolation& interpolation,
+                                           bool reference) {
+    if (reference || draw.pixel.genericKernels || draw.raster.samples != 1 || !shadesDiffuse(draw.pixel)) {
+        return std::nullopt;
+    }
+    const OutputState& st = draw.output;
+    if (!st.color || st.color.samples != 1) return std::nullopt;
+    const output::OutputContext c = output::makeOutputContext(st);
+    bool hasAlpha = false;
+    if (st.alphaTest || c.depthTest || c.stencil || c.colorWriteBits != c.colorPixelBits ||
+        !isArgb8888(*c.colorFormat, hasAlpha)) {
+        return std::nullopt;
+    }
+    for (const float scale : c.ditherScale) {
+        if (scale != 0.0f) return std::nullopt;
+    }
+    FusedFill f;
+    if (!blendKey(st, f.m_blend)) return std::nullopt;
+
+    const raster::InterpolationLayout& layout = interpolation.polygons;
+    for (unsigned k = 0; k < layout.count; ++k) {
+        for (unsigned ch = 0; ch < 4; ++ch) {
+            if (layout.components[k].target != diffuseTarget(ch)) continue;
+            (k < layout.smoothCount ? f.m_smoothPlane : f.m_flatPlane)[ch] = int16_t(k);
+        }
+    }
+    f.m_alpha = hasAlpha;
+    f.m_target = FusedTarget{c.color, c.colorPitch};
+    f.m_offset = draw.raster.sampleOffsets[0];
+    f.m_avx2 = hasAvx2();
+    f.m_kernels = f.m_avx2 ? fusedKernelsAvx2(hasAlpha, f.m_blend) : fusedKernelsSse2(hasAlpha, f.m_blend);
+    return f;
+}
+
+void FusedFill::useSse2() {
+    m_avx2 = false;
+    m_kernels = fusedKernelsSse2(m_alpha, m_blend);
+}
+
+void FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const {
+    FusedTriangle t;
+    t.edgeCount = 0;
+    for (const raster::EdgeFunction& e : p.edges) {
+        const int64_t c = e.pixelConstant(m_offset);
+        auto at = [&](int32_t x, int32_t y) { return c + int64_t(e.dx) * y - int64_t(e.dy) * x; };
+        const int64_t f[4] = {at(r.left, r.top), at(r.right - 1, r.top), at(r.left, r.bottom - 1),
+                              at(r.right - 1, r.bottom - 1)};
+        // A linear function is extreme at the rectangle's corners.
+        if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0 && f[3] >= 0) continue;
+        if (f[0] < 0 && f[1] < 0 && f[2] < 0 && f[3] < 0) return;
+        t.edgeC[t.edgeCount] = c;
+        t.edgeDx[t.edgeCount] = e.dx;
+        t.edgeDy[t.edgeCount] = e.dy;
+        ++t.edgeCount;
+    }
+    t.top = r.top;
+    t.bottom = r.bottom;
+    t.x0 = p.x0;
+    t.y0 = p.y0;
+    const raster::Plane* attributes = planes + raster::kFirstAttributePlane;
+    for (unsigned ch = 0; ch < 4; ++ch) {
+        t.smooth[ch] = m_smoothPlane[ch] >= 0;
+        if (t.smooth[ch]) {
+            const raster::Plane& q = attributes[m_smoothPlane[ch]];
+            t.channel[ch] = FusedPlane{q.a, q.dadx, q.dady};
+        } else {
+            // Absent diffuse reads white (fillBatchDefaults).
+            t.channel[ch] = FusedPlane{m_flatPlane[ch] >= 0 ? attributes[m_flatPlane[ch]].a : 1.0f, 0.0f, 0.0f};
+        }
+    }
+    const raster::Plane& rhw = planes[raster::kRhwPlane];
+    t.rhw = FusedPlane{rhw.a, rhw.dadx, rhw.dady};
+    const FusedTriangleFn kernel = p.perspective ? m_kernels.perspective : m_kernels.affine;
+    for (int32_t left = r.left; left < r.right; left += kFusedMaxColumns) {
+        t.left = left;
+        t.right = std::min(r.right, left + kFusedMaxColumns);
+        kernel(m_target, t);
+    }
+}
+
+}  // namespace d3d8cpu::pipeline::kernels

@@ -1,0 +1,50 @@
+// The fused colour fill of a draw: untextured triangles whose pixel colour is
+// the interpolated diffuse colour, into an 8:8:8:8 target without depth,
+// stencil or alpha tests, opaque or with one of the common blends. Chosen
+// once per draw; read-only afterwards, so every tile worker may share it.
+#pragma once
+
+#include <optional>
+
+#include "pipeline/draw_call.h"
+#include "pipeline/kernels/fused_fill_kernel.h"
+#include "pipeline/raster/interpolation_layout.h"
+#include "pipeline/raster/primitive_setup.h"
+
+namespace d3d8cpu::pipeline::kernels {
+
+class FusedFill {
+public:
+    // The fused fill for `draw`, or nothing when its state needs the generic
+    // path. `reference` (D3DDEVTYPE_REF, PixelState::genericKernels) always
+    // gets nothing: the generic path is the oracle.
+    static std::optional<FusedFill> choose(const DrawCall& draw, const raster::DrawInterpolation& interpolation,
+                                           bool reference);
+
+    // Draws the pixels of triangle `p` (planes at `planes`) inside `r` (one
+    // tile, already inside the scissor), exactly those and with the colours
+    // the generic path gives them.
+    void triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
+
+    // Which instruction set the kernels use ("avx2" or "sse2"), for tests.
+    const char* isa() const { return m_avx2 ? "avx2" : "sse2"; }
+
+    // Forces the SSE2 kernels (tests compare them with AVX2).
+    void useSse2();
+
+private:
+    FusedFill() = default;
+
+    FusedTarget m_target{};
+    FusedKernelPair m_kernels{};
+    bool m_alpha = false;
+    FusedBlend m_blend = FusedBlend::Off;
+    bool m_avx2 = false;
+    SampleOffset m_offset{};
+    // Attribute plane of diffuse r, g, b, a (relative to the first attribute
+    // plane), or -1: the channel is m_constant[c] (flat or absent).
+    int16_t m_smoothPlane[4] = {-1, -1, -1, -1};
+    int16_t m_flatPlane[4] = {-1, -1, -1, -1};
+};
+
+}  // namespace d3d8cpu::pipeline::kernels

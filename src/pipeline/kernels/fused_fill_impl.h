@@ -1,0 +1,183 @@
+// The fused colour-fill kernel, included once per instruction set (by
+// fused_fill_sse2.cpp and fused_fill_avx2.cpp): rows of a triangle as spans
+// found exactly from the edge functions, the diffuse planes evaluated as a
+// column term plus a row term (the generic interpolator's additions in its
+// order), saturated, blended and packed to 8:8:8:8 in registers.
+// Everything here has internal linkage or lives in simd8.h's per-ISA inline
+// namespace, so the two builds never share a definition.
+#pragma once
+
+#include <cstring>
+
+#include "pipeline/kernels/fused_fill_kernel.h"
+#include "pipeline/vertex/simd8.h"
+
+namespace d3d8cpu::pipeline::kernels {
+namespace {
+
+using simd::F8;
+using simd::I8;
+using simd::kLanes;
+using simd::splat;
+using simd::splatI;
+
+constexpr int32_t kColumns = kFusedMaxColumns + int32_t(kLanes);  // room for the last vector's overhang
+
+// Floor of a / b for b > 0.
+D3D8CPU_SIMD_INLINE int64_t floorDivide(int64_t a, int64_t b) {
+    const int64_t q = a / b;
+    return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+D3D8CPU_SIMD_INLINE I8 loadPixels(const uint32_t* p, int32_t n) {
+    I8 v = splatI(0);
+    if (n == int32_t(kLanes)) std::memcpy(&v, p, sizeof v);
+    else std::memcpy(&v, p, size_t(n) * 4);
+    return v;
+}
+
+D3D8CPU_SIMD_INLINE void storePixels(uint32_t* p, I8 v, int32_t n) {
+    if (n == int32_t(kLanes)) std::memcpy(p, &v, sizeof v);
+    else std::memcpy(p, &v, size_t(n) * 4);
+}
+
+typedef double D8 __attribute__((vector_size(64)));
+
+// v / 255 of an 8-bit channel, as the format layer's division gives it: the
+// product in double is within 2^-52 of v / 255, which is never that close to
+// the midpoint between two floats (v / 255 has denominator 255), so rounding
+// it to float gives the correctly rounded quotient -- without a divide.
+D3D8CPU_SIMD_INLINE F8 decode(I8 pixels, int shift) {
+    const D8 v = __builtin_convertvector((pixels >> shift) & splatI(0xFF), D8);
+    const D8 k = {1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0};
+    return __builtin_convertvector(v * k, F8);
+}
+
+// saturate() of output_ops.h as MAXPS then MINPS: MAXPS(f, 0) returns 0 for
+// NaN, exactly the first select, and MINPS(t, 1) the second.
+D3D8CPU_SIMD_INLINE F8 saturate(F8 f) {
+#if defined(__AVX__)
+    __m256 v;
+    std::memcpy(&v, &f, sizeof v);
+    v = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+    std::memcpy(&f, &v, sizeof v);
+#else
+    __m128 h[2];
+    std::memcpy(h, &f, sizeof h);
+    for (__m128& v : h) v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    std::memcpy(&f, h, sizeof h);
+#endif
+    return f;
+}
+
+// unorm8 of a saturated value: the truncation of f * 255 + 0.5 (output_ops.h).
+D3D8CPU_SIMD_INLINE I8 encode(F8 f) { return __builtin_convertvector(f * splat(255.0f) + splat(0.5f), I8); }
+
+template <FusedBlend B>
+D3D8CPU_SIMD_INLINE F8 sourceFactor(F8 sa) {
+    if constexpr (B == FusedBlend::OneOne) return splat(1.0f);
+    else return sa;
+}
+
+template <FusedBlend B>
+D3D8CPU_SIMD_INLINE F8 destFactor(F8 sa) {
+    if constexpr (B == FusedBlend::SrcAlphaInvSrcAlpha) return splat(1.0f) - sa;
+    else return splat(1.0f);
+}
+
+// The output stage's arithmetic (output_fast.cpp, output_ops.h): saturate,
+// blend s * sf + d * df, saturate, encode; X8 targets store alpha 0xFF and
+// read destination alpha 1.
+template <bool kAlpha, FusedBlend B>
+D3D8CPU_SIMD_INLINE I8 shade(const F8 (&c)[4], I8 old) {
+    constexpr int kShift[4] = {16, 8, 0, 24};
+    const F8 sa = saturate(c[3]);
+    I8 pixel = kAlpha ? splatI(0) : splatI(int32_t(0xFF000000u));
+    for (unsigned ch = 0; ch < (kAlpha ? 4u : 3u); ++ch) {
+        F8 o = ch == 3 ? sa : saturate(c[ch]);
+        if constexpr (B != FusedBlend::Off) {
+            const F8 d = ch == 3 ? (kAlpha ? decode(old, 24) : splat(1.0f)) : decode(old, kShift[ch]);
+            o = saturate(o * sourceFactor<B>(sa) + d * destFactor<B>(sa));
+        }
+        pixel = pixel | (encode(o) << kShift[ch]);
+    }
+    return pixel;
+}
+
+template <bool kAlpha, FusedBlend B, bool kPerspective>
+void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
+    const int32_t width = t.right - t.left;
+    alignas(32) float column[5][kColumns];
+    const FusedPlane* planes[5] = {&t.channel[0], &t.channel[1], &t.channel[2], &t.channel[3], &t.rhw};
+    constexpr unsigned kPlanes = kPerspective ? 5 : 4;
+    for (int32_t i = 0; i < width; i += int32_t(kLanes)) {
+        I8 x = splatI(t.left + i);
+        for (unsigned k = 0; k < kLanes; ++k) x[k] += int32_t(k);
+        const F8 fx = __builtin_convertvector(x, F8) - splat(t.x0);
+        for (unsigned p = 0; p < kPlanes; ++p) {
+            simd::store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
+        }
+    }
+    I8 smooth[4];
+    for (unsigned c = 0; c < 4; ++c) smooth[c] = splatI(t.smooth[c] ? -1 : 0);
+
+    for (int32_t y = t.top; y < t.bottom; ++y) {
+        int32_t left = t.left, right = t.right;
+        for (uint32_t e = 0; e < t.edgeCount; ++e) {
+            const int64_t a = t.edgeC[e] + int64_t(t.edgeDx[e]) * y;
+            const int32_t dy = t.edgeDy[e];
+            if (dy > 0) {
+                const int64_t last = floorDivide(a, dy);  // a - dy * x >= 0 up to here
+                if (last + 1 < right) right = int32_t(last + 1 > left ? last + 1 : left);
+            } else if (dy < 0) {
+                const int64_t first = -floorDivide(a, -int64_t(dy));
+                if (first > left) left = int32_t(first < right ? first : right);
+            } else if (a < 0) {
+                right = left;
+            }
+        }
+        if (left >= right) continue;
+
+        const float fy = static_cast<float>(y) - t.y0;
+        F8 row[5];
+        for (unsigned p = 0; p < kPlanes; ++p) row[p] = splat(planes[p]->dady * fy);
+        uint32_t* out = reinterpret_cast<uint32_t*>(target.color + size_t(y) * target.pitch) + left;
+        for (int32_t x = left; x < right; x += int32_t(kLanes), out += kLanes) {
+            const int32_t n = right - x < int32_t(kLanes) ? right - x : int32_t(kLanes);
+            const int32_t i = x - t.left;
+            F8 c[4];
+            for (unsigned ch = 0; ch < 4; ++ch) c[ch] = simd::load(column[ch] + i) + row[ch];
+            if constexpr (kPerspective) {
+                const F8 w = splat(1.0f) / (simd::load(column[4] + i) + row[4]);
+                for (unsigned ch = 0; ch < 4; ++ch) c[ch] = c[ch] * simd::select(smooth[ch], w, splat(1.0f));
+            }
+            I8 old = splatI(0);
+            if constexpr (B != FusedBlend::Off) old = loadPixels(out, n);
+            const I8 pixel = shade<kAlpha, B>(c, old);
+            storePixels(out, pixel, n);
+        }
+    }
+}
+
+template <bool kAlpha, FusedBlend B>
+FusedKernelPair pairFor() {
+    return {&fillTriangle<kAlpha, B, false>, &fillTriangle<kAlpha, B, true>};
+}
+
+template <bool kAlpha>
+FusedKernelPair byBlend(FusedBlend blend) {
+    switch (blend) {
+        case FusedBlend::Off: return pairFor<kAlpha, FusedBlend::Off>();
+        case FusedBlend::SrcAlphaInvSrcAlpha: return pairFor<kAlpha, FusedBlend::SrcAlphaInvSrcAlpha>();
+        case FusedBlend::SrcAlphaOne: return pairFor<kAlpha, FusedBlend::SrcAlphaOne>();
+        case FusedBlend::OneOne: return pairFor<kAlpha, FusedBlend::OneOne>();
+    }
+    return {nullptr, nullptr};
+}
+
+D3D8CPU_SIMD_INLINE FusedKernelPair kernelsFor(bool alpha, FusedBlend blend) {
+    return alpha ? byBlend<true>(blend) : byBlend<false>(blend);
+}
+
+}  // namespace
+}  // namespace d3d8cpu::pipeline::kernels

@@ -1,0 +1,236 @@
+// The fused colour fill against its oracle, the generic path (batches,
+// PixelShading, the generic output kernel): the same random triangles --
+// overlapping, crossing tiles and the target's edges, colours outside [0, 1]
+// -- drawn both ways into the same starting pixels must give the same bits,
+// for every key (format, blend, affine or perspective planes, Gouraud or
+// flat, absent diffuse) and for the SSE2 and the AVX2 kernels. Also which
+// states choose it.
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "output_test_support.h"
+#include "pipeline/draw_call.h"
+#include "pipeline/kernels/fused_fill.h"
+#include "pipeline/pixel/pixel_shading.h"
+#include "raster_test_support.h"
+
+namespace d3d8cpu::pipeline::test {
+namespace {
+
+using format::Format;
+using kernels::FusedFill;
+
+constexpr int32_t kWidth = 150, kHeight = 133;  // partial tiles at the right and bottom
+
+DrawCall diffuseDraw(Format color, bool blend, BlendFactor src, BlendFactor dst) {
+    DrawCall d;
+    d.raster = rasterState(kWidth, kHeight);
+    d.raster.needsDepth = false;
+    TextureStage& s = d.pixel.stages[0];
+    s.colorOp = TextureOp::SelectArg1;
+    s.colorArg[1].source = ArgSource::Diffuse;
+    s.alphaOp = TextureOp::SelectArg1;
+    s.alphaArg[1].source = ArgSource::Diffuse;
+    d.output.color = makeSurface(color, kWidth, kHeight, 0);
+    d.output.blend = blend;
+    d.output.srcBlend = src;
+    d.output.destBlend = dst;
+    return d;
+}
+
+// Random triangles: most inside the target, some far beyond it, some thin.
+ScreenPrimitives randomTriangles(uint32_t seed, bool perspective, bool withDiffuse) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> pos(-20.0f, float(kWidth) + 20.0f), far(-400.0f, 600.0f);
+    std::uniform_real_distribution<float> color(-0.25f, 1.25f), rhw(0.1f, 3.0f);
+    ScreenPrimitives p;
+    if (withDiffuse) p.layout.diffuse = p.layout.add(4);
+    for (int t = 0; t < 60; ++t) {
+        for (int v = 0; v < 3; ++v) {
+            const bool big = t % 7 == 0;
+            std::vector<float> row = {big ? far(rng) : pos(rng), big ? far(rng) : pos(rng), 0.5f,
+                                      perspective ? rhw(rng) : 1.0f};
+            if (withDiffuse) {
+                for (int c = 0; c < 4; ++c) row.push_back(color(rng));
+            }
+            const uint32_t i = p.vertexCount();
+            p.vertices.insert(p.vertices.end(), row.begin(), row.end());
+            p.triangles.push_back(i);
+        }
+    }
+    return p;
+}
+
+void fillRandom(const RenderTargetView& v, uint32_t seed) {
+    std::mt19937 rng(seed);
+    for (int32_t y = 0; y < kHeight; ++y) {
+        for (int32_t x = 0; x < kWidth; ++x) {
+            const uint32_t raw = rng();
+            std::memcpy(v.bits() + size_t(y) * v.pitch + size_t(x) * 4, &raw, 4);
+        }
+    }
+}
+
+enum class Path { Generic, Fused, FusedSse2 };
+
+void render(const ScreenPrimitives& primitives, const DrawCall& draw, Path path) {
+    const raster::DrawInterpolation interpolation = raster::makeInterpolation(primitives.layout, draw.raster);
+    raster::SetupBuffer setup;
+    raster::setupPrimitives(primitives, draw.raster, interpolation, setup);
+    raster::Bins bins;
+    bins.build(setup, uint32_t(kWidth), uint32_t(kHeight), 1);
+
+    const PixelShading shading(draw.pixel);
+    const output::OutputStage output(draw.output, true);
+    struct Stages {
+        const PixelShading* shading;
+        const output::OutputStage* output;
+    } stages{&shading, &output};
+    auto consume = [](void* c, PixelBatch& batch, SampleBatch& samples) {
+        const Stages& s = *static_cast<const Stages*>(c);
+        s.shading->shade(batch);
+        s.output->process(batch, samples);
+    };
+    raster::TileRasterizer tiles(setup, interpolation, draw.raster, raster::BatchSink{consume, &stages});
+    raster::fillBatchDefaults(primitives.layout, false, tiles.batch());
+    std::optional<FusedFill> fused;
+    if (path != Path::Generic) {
+        fused = FusedFill::choose(draw, interpolation, false);
+        ASSERT_TRUE(fused.has_value());
+        if (path == Path::FusedSse2) fused->useSse2();
+        tiles.setFusedFill(&*fused);
+    }
+    for (uint32_t t = 0; t < bins.tileCount(); ++t) {
+        if (!bins.primitives(t).empty()) tiles.renderTile(bins.tileRect(t), bins.primitives(t));
+    }
+}
+
+struct Key {
+    Format format;
+    bool blend;
+    BlendFactor src, dst;
+};
+
+const Key kKeys[] = {
+    {Format::X8R8G8B8, false, BlendFactor::One, BlendFactor::Zero},
+    {Format::A8R8G8B8, false, BlendFactor::One, BlendFactor::Zero},
+    {Format::X8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::InvSrcAlpha},
+    {Format::A8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::InvSrcAlpha},
+    {Format::X8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::One},
+    {Format::A8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::One},
+    {Format::X8R8G8B8, true, BlendFactor::One, BlendFactor::One},
+    {Format::A8R8G8B8, true, BlendFactor::One, BlendFactor::One},
+};
+
+// Renders with the generic path and with `path`, same start, and compares.
+void expectSameBits(const Key& key, bool perspective, bool flat, bool withDiffuse, Path path, uint32_t seed) {
+    const ScreenPrimitives primitives = randomTriangles(seed, perspective, withDiffuse);
+    DrawCall generic = diffuseDraw(key.format, key.blend, key.src, key.dst);
+    generic.raster.flatShading = flat;
+    DrawCall fast = generic;
+    fast.output.color = makeSurface(key.format, kWidth, kHeight, 0);
+    fillRandom(generic.output.color, seed + 1);
+    fillRandom(fast.output.color, seed + 1);
+    render(primitives, generic, Path::Generic);
+    render(primitives, fast, path);
+    int mismatches = 0;
+    for (int32_t y = 0; y < kHeight && mismatches < 5; ++y) {
+        for (int32_t x = 0; x < kWidth && mismatches < 5; ++x) {
+            const uint32_t a = pixelOf(generic.output.color, uint32_t(x), uint32_t(y));
+            const uint32_t b = pixelOf(fast.output.color, uint32_t(x), uint32_t(y));
+            if (a != b) {
+                ++mismatches;
+                ADD_FAILURE() << "pixel " << x << "," << y << std::hex << ": generic 0x" << a << ", fused 0x" << b;
+            }
+        }
+    }
+}
+
+TEST(FusedFill, GivesTheGenericPathsBitsForEveryKey) {
+    uint32_t seed = 1;
+    for (const Key& key : kKeys) {
+        for (const bool perspective : {false, true}) {
+            for (const bool flat : {false, true}) {
+                SCOPED_TRACE(testing::Message() << "format " << unsigned(key.format) << " blend " << key.blend << " "
+                                                << unsigned(key.src) << "/" << unsigned(key.dst) << " perspective "
+                                                << perspective << " flat " << flat);
+                expectSameBits(key, perspective, flat, true, Path::Fused, seed++);
+                expectSameBits(key, perspective, flat, true, Path::FusedSse2, seed++);
+            }
+        }
+    }
+}
+
+TEST(FusedFill, AbsentDiffuseIsWhite) {
+    for (const Key& key : kKeys) {
+        for (const bool perspective : {false, true}) {
+            expectSameBits(key, perspective, false, false, Path::Fused, 100);
+            expectSameBits(key, perspective, false, false, Path::FusedSse2, 101);
+        }
+    }
+}
+
+// The draws of the fill and blend scenes: one of them without a texture
+// bound takes MODULATE(TEXTURE, CURRENT) as SELECTARG1(CURRENT) at freeze
+// time, which is also diffuse.
+TEST(FusedFill, IsChosenForDiffuseOnlyCascades) {
+    const ScreenPrimitives primitives = randomTriangles(5, false, true);
+    DrawCall d = diffuseDraw(Format::X8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::InvSrcAlpha);
+    const raster::DrawInterpolation interpolation = raster::makeInterpolation(primitives.layout, d.raster);
+    EXPECT_TRUE(FusedFill::choose(d, interpolation, false).has_value());
+
+    DrawCall current = d;
+    current.pixel.stages[0].colorArg[1].source = ArgSource::Current;
+    current.pixel.stages[0].alphaOp = TextureOp::Disable;
+    current.pixel.stages[1].colorOp = TextureOp::SelectArg2;
+    current.pixel.stages[1].colorArg[2].source = ArgSource::Current;
+    EXPECT_TRUE(FusedFill::choose(current, interpolation, false).has_value());
+
+    DrawCall none = d;
+    none.pixel.stages[0].colorOp = TextureOp::Disable;  // stage 0 DISABLE passes diffuse
+    EXPECT_TRUE(FusedFill::choose(none, interpolation, false).has_value());
+}
+
+TEST(FusedFill, IsNotChosenWhereTheStateNeedsMore) {
+    const ScreenPrimitives primitives = randomTriangles(5, false, true);
+    const DrawCall base = diffuseDraw(Format::A8R8G8B8, false, BlendFactor::One, BlendFactor::Zero);
+    const raster::DrawInterpolation interpolation = raster::makeInterpolation(primitives.layout, base.raster);
+    auto rejected = [&](auto change) {
+        DrawCall d = base;
+        change(d);
+        return !FusedFill::choose(d, interpolation, false).has_value();
+    };
+    EXPECT_TRUE(!FusedFill::choose(base, interpolation, true).has_value());  // the reference device
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.genericKernels = true; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].colorOp = TextureOp::Modulate; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].colorArg[1].source = ArgSource::TFactor; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].colorArg[1].complement = true; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].alphaArg[1].alphaReplicate = true; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].resultToTemp = true; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.specularEnable = true; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.fog.mode = FogBlendMode::Vertex; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.output.alphaTest = true; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.output.colorWriteMask = 0x7; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) {
+        d.output.blend = true;
+        d.output.srcBlend = BlendFactor::DestColor;
+    }));
+    EXPECT_TRUE(rejected([](DrawCall& d) {
+        d.output.blend = true;
+        d.output.srcBlend = BlendFactor::SrcAlpha;
+        d.output.destBlend = BlendFactor::InvSrcAlpha;
+        d.output.blendOp = BlendOp::Subtract;
+    }));
+    EXPECT_TRUE(rejected([](DrawCall& d) {
+        d.output.depthStencil = makeSurface(Format::D24S8, kWidth, kHeight, 0);
+        d.output.depthTest = true;
+    }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.output.color = makeSurface(Format::R5G6B5, kWidth, kHeight, 0); }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.raster.samples = 2; }));
+}
+
+}  // namespace
+}  // namespace d3d8cpu::pipeline::test
