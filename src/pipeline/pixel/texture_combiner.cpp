@@ -26,20 +26,33 @@ inline void saturate(float* v) {
 // One kernel per operation: `Formula` maps (a0, a1, a2, factor) to the
 // result, then the stage clamps it (a separate pass: the clamp's selects kept
 // the compiler from vectorising the formula).
+// One kernel per operation: `Formula` maps (a0, a1, a2, factor) to the
+// result four lanes at a time (GCC vector arithmetic: the same IEEE
+// operations in the same order as on scalars, so the same bits), then the
+// stage clamps it.
 template <class Formula>
 void kernel(const LaneArray* a0, const LaneArray* a1, const LaneArray* a2, const float* factor, LaneArray* out,
             unsigned channels) {
     static const float kNoFactor[kBatchPixels] = {};
     const float* f = factor ? factor : kNoFactor;
     for (unsigned c = 0; c < channels; ++c) {
+#if defined(__SSE2__)
+        for (unsigned i = 0; i < kBatchPixels; i += 4) {
+            const __m128 r = Formula::apply(_mm_loadu_ps(a0[c] + i), _mm_loadu_ps(a1[c] + i), _mm_loadu_ps(a2[c] + i),
+                                            _mm_loadu_ps(f + i));
+            _mm_storeu_ps(out[c] + i, _mm_min_ps(_mm_max_ps(r, _mm_setzero_ps()), _mm_set1_ps(1.0f)));
+        }
+#else
         for (unsigned i = 0; i < kBatchPixels; ++i) out[c][i] = Formula::apply(a0[c][i], a1[c][i], a2[c][i], f[i]);
         saturate(out[c]);
+#endif
     }
 }
 
 #define D3D8CPU_OP(Name, expression)                                   \
     struct Name {                                                      \
-        static float apply(float a0, float a1, float a2, float f) {    \
+        template <class T>                                             \
+        static T apply(T a0, T a1, T a2, T f) {                        \
             (void)a0, (void)a1, (void)a2, (void)f;                     \
             return expression;                                         \
         }                                                              \

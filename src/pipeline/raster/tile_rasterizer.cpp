@@ -21,14 +21,27 @@ constexpr int32_t kGroupWidth = 8;  // pixels per group of four quads (two rows)
 constexpr int32_t laneX(unsigned i) { return int32_t(2 * (i / 4) + (i & 1)); }
 constexpr int32_t laneY(unsigned i) { return int32_t((i >> 1) & 1); }
 
+// Lanes of columns [0, k) of a group (k = 0..8) and of its two rows.
+constexpr uint32_t columnsBelow(int32_t k) {
+    uint32_t mask = 0;
+    for (unsigned i = 0; i < kBatchPixels; ++i) mask |= uint32_t(laneX(i) < k) << i;
+    return mask;
+}
+constexpr uint32_t kColumnsBelow[kGroupWidth + 1] = {columnsBelow(0), columnsBelow(1), columnsBelow(2),
+                                                     columnsBelow(3), columnsBelow(4), columnsBelow(5),
+                                                     columnsBelow(6), columnsBelow(7), columnsBelow(8)};
+constexpr uint32_t kRowLanes[2] = {0x3333u, 0xCCCCu};
+static_assert(kRowLanes[0] == (columnsBelow(8) & ~0xCCCCu));
+
+inline int32_t clampColumn(int32_t v, int32_t high) { return v < 0 ? 0 : (v > high ? high : v); }
+
 // Lanes of the group at (qx, qy) inside [left, right) x [top, bottom).
 uint32_t rectLanes(int32_t qx, int32_t qy, int32_t left, int32_t top, int32_t right, int32_t bottom) {
-    uint32_t mask = 0;
-    for (unsigned i = 0; i < kBatchPixels; ++i) {
-        const int32_t x = qx + laneX(i), y = qy + laneY(i);
-        mask |= uint32_t(x >= left && x < right && y >= top && y < bottom) << i;
-    }
-    return mask;
+    const uint32_t columns = kColumnsBelow[clampColumn(right - qx, kGroupWidth)] &
+                             ~kColumnsBelow[clampColumn(left - qx, kGroupWidth)];
+    const uint32_t rows = (qy >= top && qy < bottom ? kRowLanes[0] : 0u) |
+                          (qy + 1 >= top && qy + 1 < bottom ? kRowLanes[1] : 0u);
+    return columns & rows;
 }
 
 // An edge value of a group origin, clamped so that adding a lane offset
