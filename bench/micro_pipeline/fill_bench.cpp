@@ -1,0 +1,112 @@
+// Micro-benchmarks of whole fill paths below the API: a full-screen Gouraud
+// quad (two triangles) into a 1024x768 X8R8G8B8 target, opaque and with
+// SRCALPHA/INVSRCALPHA, through the fused colour fill (SSE2 and AVX2), the
+// batch path with the output fast path, and the generic path (the REF
+// device's), in pixels per second.
+#include <benchmark/benchmark.h>
+
+#include <optional>
+#include <string_view>
+
+#include "core/resource_memory.h"
+#include "format/format_info.h"
+#include "pipeline/draw_call.h"
+#include "pipeline/kernels/fused_fill.h"
+#include "pipeline/output/output_stage.h"
+#include "pipeline/pixel/pixel_shading.h"
+#include "pipeline/raster/bins.h"
+#include "pipeline/raster/setup.h"
+#include "pipeline/raster/tile_rasterizer.h"
+
+namespace d3d8cpu::pipeline {
+namespace {
+
+constexpr int32_t kWidth = 1024, kHeight = 768;
+
+enum class FillPath { Generic, Batches, FusedSse2, FusedAvx2 };
+
+struct PixelStages {
+    const PixelShading* shading;
+    const output::OutputStage* output;
+};
+
+void fillBench(benchmark::State& st, FillPath path, bool blend) {
+    ScreenPrimitives p;
+    p.layout.diffuse = p.layout.add(4);
+    const float a = blend ? 0.5f : 1.0f;
+    const float rows[4][8] = {{0, 0, 0.5f, 1, 1, 0, 0, a}, {1024, 0, 0.5f, 1, 0, 1, 0, a},
+                              {1024, 768, 0.5f, 1, 0, 0, 1, a}, {0, 768, 0.5f, 1, 1, 1, 1, a}};
+    for (const auto& r : rows) p.vertices.insert(p.vertices.end(), r, r + 8);
+    p.triangles = {0, 1, 2, 0, 2, 3};
+
+    DrawCall d;
+    d.raster.scissor = PixelRect{0, 0, kWidth, kHeight};
+    d.raster.needsDepth = false;
+    TextureStage& s = d.pixel.stages[0];
+    s.colorOp = TextureOp::SelectArg1;
+    s.colorArg[1].source = ArgSource::Diffuse;
+    s.alphaOp = TextureOp::SelectArg1;
+    s.alphaArg[1].source = ArgSource::Diffuse;
+    RenderTargetView& v = d.output.color;
+    v.format = format::findFormat(format::Format::X8R8G8B8);
+    v.width = kWidth;
+    v.height = kHeight;
+    v.pitch = kWidth * 4;
+    v.samplePitch = size_t(v.pitch) * kHeight;
+    v.memory = core::ResourceMemory::allocate(v.samplePitch);
+    d.output.blend = blend;
+    d.output.srcBlend = BlendFactor::SrcAlpha;
+    d.output.destBlend = BlendFactor::InvSrcAlpha;
+    d.pixel.genericKernels = path == FillPath::Generic;
+
+    const raster::DrawInterpolation interpolation = raster::makeInterpolation(p.layout, d.raster);
+    raster::SetupBuffer setup;
+    raster::setupPrimitives(p, d.raster, interpolation, setup);
+    raster::Bins bins;
+    bins.build(setup, kWidth, kHeight, 1);
+    const PixelShading shading(d.pixel);
+    const output::OutputStage output(d.output, path == FillPath::Generic);
+    PixelStages stages{&shading, &output};
+    auto consume = [](void* c, PixelBatch& batch, SampleBatch& samples) {
+        const PixelStages& ps = *static_cast<const PixelStages*>(c);
+        ps.shading->shade(batch);
+        ps.output->process(batch, samples);
+    };
+    raster::TileRasterizer tiles(setup, interpolation, d.raster, raster::BatchSink{consume, &stages});
+    raster::fillBatchDefaults(p.layout, false, tiles.batch());
+    std::optional<kernels::FusedFill> fused;
+    if (path == FillPath::FusedSse2 || path == FillPath::FusedAvx2) {
+        fused = kernels::FusedFill::choose(d, interpolation, false);
+        if (!fused || (path == FillPath::FusedAvx2 && fused->isa() != std::string_view("avx2"))) {
+            st.SkipWithError("kernel not available");
+            return;
+        }
+        if (path == FillPath::FusedSse2) fused->useSse2();
+        tiles.setFusedFill(&*fused);
+    }
+    for (auto _ : st) {
+        for (uint32_t t = 0; t < bins.tileCount(); ++t) tiles.renderTile(bins.tileRect(t), bins.primitives(t));
+        benchmark::ClobberMemory();
+    }
+    st.SetItemsProcessed(int64_t(st.iterations()) * kWidth * kHeight);
+}
+
+void BM_FillFusedAvx2(benchmark::State& st) { fillBench(st, FillPath::FusedAvx2, false); }
+void BM_FillFusedSse2(benchmark::State& st) { fillBench(st, FillPath::FusedSse2, false); }
+void BM_FillBatches(benchmark::State& st) { fillBench(st, FillPath::Batches, false); }
+void BM_FillGeneric(benchmark::State& st) { fillBench(st, FillPath::Generic, false); }
+void BM_FillBlendFusedAvx2(benchmark::State& st) { fillBench(st, FillPath::FusedAvx2, true); }
+void BM_FillBlendFusedSse2(benchmark::State& st) { fillBench(st, FillPath::FusedSse2, true); }
+void BM_FillBlendBatches(benchmark::State& st) { fillBench(st, FillPath::Batches, true); }
+void BM_FillBlendGeneric(benchmark::State& st) { fillBench(st, FillPath::Generic, true); }
+BENCHMARK(BM_FillFusedAvx2);
+BENCHMARK(BM_FillFusedSse2);
+BENCHMARK(BM_FillBatches);
+BENCHMARK(BM_FillGeneric);
+BENCHMARK(BM_FillBlendFusedAvx2);
+BENCHMARK(BM_FillBlendFusedSse2);
+BENCHMARK(BM_FillBlendBatches);
+BENCHMARK(BM_FillBlendGeneric);
+
+}  // namespace
+}  // namespace d3d8cpu::pipeline
