@@ -2,9 +2,9 @@
 // PixelShading, the generic output kernel): the same random triangles --
 // overlapping, crossing tiles and the target's edges, colours outside [0, 1]
 // -- drawn both ways into the same starting pixels must give the same bits,
-// for every key (format, blend, affine or perspective planes, Gouraud or
-// flat, absent diffuse) and for the SSE2 and the AVX2 kernels. Also which
-// states choose it.
+// and the same depth buffer, for every key (format, blend, depth test,
+// affine or perspective planes, Gouraud or flat, absent diffuse) and for the
+// SSE2 and the AVX2 kernels. Also which states choose it.
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -45,13 +45,13 @@ DrawCall diffuseDraw(Format color, bool blend, BlendFactor src, BlendFactor dst)
 ScreenPrimitives randomTriangles(uint32_t seed, bool perspective, bool withDiffuse) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> pos(-20.0f, float(kWidth) + 20.0f), far(-400.0f, 600.0f);
-    std::uniform_real_distribution<float> color(-0.25f, 1.25f), rhw(0.1f, 3.0f);
+    std::uniform_real_distribution<float> color(-0.25f, 1.25f), rhw(0.1f, 3.0f), z(-0.1f, 1.1f);
     ScreenPrimitives p;
     if (withDiffuse) p.layout.diffuse = p.layout.add(4);
     for (int t = 0; t < 60; ++t) {
         for (int v = 0; v < 3; ++v) {
             const bool big = t % 7 == 0;
-            std::vector<float> row = {big ? far(rng) : pos(rng), big ? far(rng) : pos(rng), 0.5f,
+            std::vector<float> row = {big ? far(rng) : pos(rng), big ? far(rng) : pos(rng), z(rng),
                                       perspective ? rhw(rng) : 1.0f};
             if (withDiffuse) {
                 for (int c = 0; c < 4; ++c) row.push_back(color(rng));
@@ -125,28 +125,61 @@ const Key kKeys[] = {
     {Format::A8R8G8B8, true, BlendFactor::One, BlendFactor::One},
 };
 
+struct Depth {
+    bool test;
+    CompareFunc func;
+    bool write;
+    Format format;
+};
+
+const Depth kNoDepth{false, CompareFunc::Always, false, Format::D24S8};
+const Depth kDepths[] = {
+    {true, CompareFunc::Less, true, Format::D24S8},
+    {true, CompareFunc::LessEqual, true, Format::D24X8},
+    {true, CompareFunc::Less, false, Format::D24S8},
+    {true, CompareFunc::LessEqual, false, Format::D24X4S4},
+};
+
+void expectSameSurface(const RenderTargetView& generic, const RenderTargetView& fused, const char* what) {
+    int mismatches = 0;
+    for (int32_t y = 0; y < kHeight && mismatches < 5; ++y) {
+        for (int32_t x = 0; x < kWidth && mismatches < 5; ++x) {
+            const uint32_t a = pixelOf(generic, uint32_t(x), uint32_t(y));
+            const uint32_t b = pixelOf(fused, uint32_t(x), uint32_t(y));
+            if (a != b) {
+                ++mismatches;
+                ADD_FAILURE() << what << " " << x << "," << y << std::hex << ": generic 0x" << a << ", fused 0x" << b;
+            }
+        }
+    }
+}
+
 // Renders with the generic path and with `path`, same start, and compares.
-void expectSameBits(const Key& key, bool perspective, bool flat, bool withDiffuse, Path path, uint32_t seed) {
+void expectSameBits(const Key& key, bool perspective, bool flat, bool withDiffuse, Path path, uint32_t seed,
+                    const Depth& depth = kNoDepth) {
     const ScreenPrimitives primitives = randomTriangles(seed, perspective, withDiffuse);
     DrawCall generic = diffuseDraw(key.format, key.blend, key.src, key.dst);
     generic.raster.flatShading = flat;
+    if (depth.test) {
+        generic.raster.needsDepth = true;
+        generic.output.depthTest = true;
+        generic.output.depthFunc = depth.func;
+        generic.output.depthWrite = depth.write;
+        generic.output.depthStencil = makeSurface(depth.format, kWidth, kHeight, 0);
+    }
     DrawCall fast = generic;
     fast.output.color = makeSurface(key.format, kWidth, kHeight, 0);
     fillRandom(generic.output.color, seed + 1);
     fillRandom(fast.output.color, seed + 1);
+    if (depth.test) {
+        fast.output.depthStencil = makeSurface(depth.format, kWidth, kHeight, 0);
+        fillRandom(generic.output.depthStencil, seed + 2);
+        fillRandom(fast.output.depthStencil, seed + 2);
+    }
     render(primitives, generic, Path::Generic);
     render(primitives, fast, path);
-    int mismatches = 0;
-    for (int32_t y = 0; y < kHeight && mismatches < 5; ++y) {
-        for (int32_t x = 0; x < kWidth && mismatches < 5; ++x) {
-            const uint32_t a = pixelOf(generic.output.color, uint32_t(x), uint32_t(y));
-            const uint32_t b = pixelOf(fast.output.color, uint32_t(x), uint32_t(y));
-            if (a != b) {
-                ++mismatches;
-                ADD_FAILURE() << "pixel " << x << "," << y << std::hex << ": generic 0x" << a << ", fused 0x" << b;
-            }
-        }
-    }
+    expectSameSurface(generic.output.color, fast.output.color, "pixel");
+    if (depth.test) expectSameSurface(generic.output.depthStencil, fast.output.depthStencil, "depth");
 }
 
 TEST(FusedFill, GivesTheGenericPathsBitsForEveryKey) {
@@ -159,6 +192,20 @@ TEST(FusedFill, GivesTheGenericPathsBitsForEveryKey) {
                                                 << perspective << " flat " << flat);
                 expectSameBits(key, perspective, flat, true, Path::Fused, seed++);
                 expectSameBits(key, perspective, flat, true, Path::FusedSse2, seed++);
+            }
+        }
+    }
+}
+
+TEST(FusedFill, GivesTheGenericPathsBitsWithADepthTest) {
+    uint32_t seed = 200;
+    for (const Depth& depth : kDepths) {
+        for (const Key& key : {kKeys[0], kKeys[3]}) {
+            for (const bool perspective : {false, true}) {
+                SCOPED_TRACE(testing::Message() << "depth " << unsigned(depth.func) << " write " << depth.write
+                                                << " blend " << key.blend << " perspective " << perspective);
+                expectSameBits(key, perspective, false, true, Path::Fused, seed++, depth);
+                expectSameBits(key, perspective, false, true, Path::FusedSse2, seed++, depth);
             }
         }
     }
@@ -224,9 +271,22 @@ TEST(FusedFill, IsNotChosenWhereTheStateNeedsMore) {
         d.output.destBlend = BlendFactor::InvSrcAlpha;
         d.output.blendOp = BlendOp::Subtract;
     }));
-    EXPECT_TRUE(rejected([](DrawCall& d) {
-        d.output.depthStencil = makeSurface(Format::D24S8, kWidth, kHeight, 0);
+    auto withDepth = [](DrawCall& d, Format f, CompareFunc func) {
+        d.output.depthStencil = makeSurface(f, kWidth, kHeight, 0);
         d.output.depthTest = true;
+        d.output.depthFunc = func;
+    };
+    EXPECT_FALSE(rejected([&](DrawCall& d) { withDepth(d, Format::D24S8, CompareFunc::LessEqual); }));
+    EXPECT_TRUE(rejected([&](DrawCall& d) { withDepth(d, Format::D24S8, CompareFunc::Greater); }));
+    EXPECT_TRUE(rejected([&](DrawCall& d) { withDepth(d, Format::D16, CompareFunc::LessEqual); }));
+    EXPECT_TRUE(rejected([&](DrawCall& d) { withDepth(d, Format::D32, CompareFunc::LessEqual); }));
+    EXPECT_TRUE(rejected([&](DrawCall& d) {
+        withDepth(d, Format::D24S8, CompareFunc::LessEqual);
+        d.raster.wDepth = true;
+    }));
+    EXPECT_TRUE(rejected([&](DrawCall& d) {
+        withDepth(d, Format::D24S8, CompareFunc::LessEqual);
+        d.output.stencil = true;
     }));
     EXPECT_TRUE(rejected([](DrawCall& d) { d.output.color = makeSurface(Format::R5G6B5, kWidth, kHeight, 0); }));
     EXPECT_TRUE(rejected([](DrawCall& d) { d.raster.samples = 2; }));

@@ -66,6 +66,23 @@ bool blendKey(const OutputState& st, FusedBlend& blend) {
     return true;
 }
 
+// No test, or LESS / LESSEQUAL on a 24-bit depth in bits 31:8 (the output
+// fast path's depth keys); the w-buffer's per-pixel divide is not fused.
+bool depthKey(const output::OutputContext& c, const RasterState& raster, FusedDepth& depth) {
+    depth = FusedDepth::None;
+    if (!c.depthTest) return true;
+    if (raster.wDepth || c.fields.bytes != 4 || c.fields.depthShift != 8 || c.fields.depthBits != 24) return false;
+    const CompareFunc func = c.state->depthFunc;
+    if (func == CompareFunc::Less) {
+        depth = c.depthWrite ? FusedDepth::Less : FusedDepth::LessNoWrite;
+    } else if (func == CompareFunc::LessEqual) {
+        depth = c.depthWrite ? FusedDepth::LessEqual : FusedDepth::LessEqualNoWrite;
+    } else {
+        return false;
+    }
+    return true;
+}
+
 uint16_t diffuseTarget(unsigned channel) {
     return static_cast<uint16_t>((offsetof(PixelBatch, diffuse) + channel * sizeof(float) * kBatchPixels) /
                                  sizeof(float));
@@ -87,7 +104,7 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
     if (!st.color || st.color.samples != 1) return std::nullopt;
     const output::OutputContext c = output::makeOutputContext(st);
     bool hasAlpha = false;
-    if (st.alphaTest || c.depthTest || c.stencil || c.colorWriteBits != c.colorPixelBits ||
+    if (st.alphaTest || c.stencil || c.colorWriteBits != c.colorPixelBits ||
         !isArgb8888(*c.colorFormat, hasAlpha)) {
         return std::nullopt;
     }
@@ -95,7 +112,7 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
         if (scale != 0.0f) return std::nullopt;
     }
     FusedFill f;
-    if (!blendKey(st, f.m_blend)) return std::nullopt;
+    if (!blendKey(st, f.m_blend) || !depthKey(c, draw.raster, f.m_depth)) return std::nullopt;
 
     const raster::InterpolationLayout& layout = interpolation.polygons;
     for (unsigned k = 0; k < layout.count; ++k) {
@@ -105,16 +122,17 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
         }
     }
     f.m_alpha = hasAlpha;
-    f.m_target = FusedTarget{c.color, c.colorPitch};
+    f.m_target = FusedTarget{c.color, c.colorPitch, c.depth, c.depthPitch};
     f.m_offset = draw.raster.sampleOffsets[0];
     f.m_avx2 = hasAvx2();
-    f.m_kernels = f.m_avx2 ? fusedKernelsAvx2(hasAlpha, f.m_blend) : fusedKernelsSse2(hasAlpha, f.m_blend);
+    f.m_kernels = f.m_avx2 ? fusedKernelsAvx2(hasAlpha, f.m_blend, f.m_depth)
+                             : fusedKernelsSse2(hasAlpha, f.m_blend, f.m_depth);
     return f;
 }
 
 void FusedFill::useSse2() {
     m_avx2 = false;
-    m_kernels = fusedKernelsSse2(m_alpha, m_blend);
+    m_kernels = fusedKernelsSse2(m_alpha, m_blend, m_depth);
 }
 
 void FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const {
@@ -150,6 +168,8 @@ void FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     }
     const raster::Plane& rhw = planes[raster::kRhwPlane];
     t.rhw = FusedPlane{rhw.a, rhw.dadx, rhw.dady};
+    const raster::Plane& depth = planes[raster::kDepthPlane];
+    t.depth = FusedPlane{depth.a, depth.dadx, depth.dady};
     const FusedTriangleFn kernel = p.perspective ? m_kernels.perspective : m_kernels.affine;
     for (int32_t left = r.left; left < r.right; left += kFusedMaxColumns) {
         t.left = left;

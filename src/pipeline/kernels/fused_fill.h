@@ -1,6 +1,7 @@
 // The fused colour fill of a draw: untextured triangles whose pixel colour is
-// the interpolated diffuse colour, into an 8:8:8:8 target without depth,
-// stencil or alpha tests, opaque or with one of the common blends. Chosen
+// the interpolated diffuse colour, into an 8:8:8:8 target without stencil or
+// alpha test, with no depth test or LESS / LESSEQUAL on a 24-bit depth,
+// opaque or with one of the common blends. Chosen
 // once per draw; read-only afterwards, so every tile worker may share it.
 #pragma once
 
@@ -39,10 +40,11 @@ private:
     FusedKernelPair m_kernels{};
     bool m_alpha = false;
     FusedBlend m_blend = FusedBlend::Off;
+    FusedDepth m_depth = FusedDepth::None;
     bool m_avx2 = false;
     SampleOffset m_offset{};
     // Attribute plane of diffuse r, g, b, a (relative to the first attribute
-    // plane), or -1: the channel is m_constant[c] (flat or absent).
+    // plane), or -1; flat channels read m_flatPlane's value, absent ones 1.
     int16_t m_smoothPlane[4] = {-1, -1, -1, -1};
     int16_t m_flatPlane[4] = {-1, -1, -1, -1};
 };

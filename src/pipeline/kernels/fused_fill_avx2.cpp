@@ -5,6 +5,8 @@
 
 namespace d3d8cpu::pipeline::kernels {
 
-FusedKernelPair fusedKernelsAvx2(bool alpha, FusedBlend blend) { return kernelsFor(alpha, blend); }
+FusedKernelPair fusedKernelsAvx2(bool alpha, FusedBlend blend, FusedDepth depth) {
+    return kernelsFor(alpha, blend, depth);
+}
 
 }  // namespace d3d8cpu::pipeline::kernels

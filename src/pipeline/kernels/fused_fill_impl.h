@@ -104,18 +104,32 @@ D3D8CPU_SIMD_INLINE I8 shade(const F8 (&c)[4], I8 old) {
     return pixel;
 }
 
-template <bool kAlpha, FusedBlend B, bool kPerspective>
+template <FusedDepth D>
+constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
+
+// quantizeDepth (output_ops.h) for 24 bits: saturate, then in double
+// d * (2^24 - 1) + 0.5, truncated.
+D3D8CPU_SIMD_INLINE I8 quantizeDepth24(F8 depth) {
+    const D8 d = __builtin_convertvector(saturate(depth), D8);
+    const D8 scale = {16777215.0, 16777215.0, 16777215.0, 16777215.0, 16777215.0, 16777215.0, 16777215.0, 16777215.0};
+    const D8 half = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
+    return __builtin_convertvector(d * scale + half, I8);
+}
+
+constexpr unsigned kRhwColumn = 4, kDepthColumn = 5;
+
+template <bool kAlpha, FusedBlend B, FusedDepth D, bool kPerspective>
 void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const int32_t width = t.right - t.left;
-    alignas(32) float column[5][kColumns];
-    const FusedPlane* planes[5] = {&t.channel[0], &t.channel[1], &t.channel[2], &t.channel[3], &t.rhw};
-    constexpr unsigned kPlanes = kPerspective ? 5 : 4;
+    alignas(32) float column[6][kColumns];
+    const FusedPlane* planes[6] = {&t.channel[0], &t.channel[1], &t.channel[2], &t.channel[3], &t.rhw, &t.depth};
+    bool used[6] = {true, true, true, true, kPerspective, D != FusedDepth::None};
     for (int32_t i = 0; i < width; i += int32_t(kLanes)) {
         I8 x = splatI(t.left + i);
         for (unsigned k = 0; k < kLanes; ++k) x[k] += int32_t(k);
         const F8 fx = __builtin_convertvector(x, F8) - splat(t.x0);
-        for (unsigned p = 0; p < kPlanes; ++p) {
-            simd::store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
+        for (unsigned p = 0; p < 6; ++p) {
+            if (used[p]) simd::store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
         }
     }
     I8 smooth[4];
@@ -139,44 +153,76 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
         if (left >= right) continue;
 
         const float fy = static_cast<float>(y) - t.y0;
-        F8 row[5];
-        for (unsigned p = 0; p < kPlanes; ++p) row[p] = splat(planes[p]->dady * fy);
+        F8 row[6];
+        for (unsigned p = 0; p < 6; ++p) row[p] = used[p] ? splat(planes[p]->dady * fy) : splat(0.0f);
         uint32_t* out = reinterpret_cast<uint32_t*>(target.color + size_t(y) * target.pitch) + left;
+        uint32_t* depthOut = nullptr;
+        if constexpr (D != FusedDepth::None) {
+            depthOut = reinterpret_cast<uint32_t*>(target.depth + size_t(y) * target.depthPitch) + left;
+        }
         for (int32_t x = left; x < right; x += int32_t(kLanes), out += kLanes) {
             const int32_t n = right - x < int32_t(kLanes) ? right - x : int32_t(kLanes);
             const int32_t i = x - t.left;
+            I8 pass = splatI(-1);
+            if constexpr (D != FusedDepth::None) {
+                const I8 stored = loadPixels(depthOut, n);
+                const I8 z = quantizeDepth24(simd::load(column[kDepthColumn] + i) + row[kDepthColumn]);
+                const I8 s = (stored >> 8) & splatI(0xFFFFFF);
+                pass = D == FusedDepth::Less || D == FusedDepth::LessNoWrite ? z < s : z <= s;
+                if constexpr (kDepthWrites<D>) {
+                    const I8 written = (stored & splatI(0xFF)) | (z << 8);
+                    storePixels(depthOut, (pass & written) | (~pass & stored), n);
+                }
+                depthOut += kLanes;
+                bool any = false;
+                for (unsigned k = 0; k < kLanes; ++k) any = any || pass[k] != 0;
+                if (!any) continue;
+            }
             F8 c[4];
             for (unsigned ch = 0; ch < 4; ++ch) c[ch] = simd::load(column[ch] + i) + row[ch];
             if constexpr (kPerspective) {
-                const F8 w = splat(1.0f) / (simd::load(column[4] + i) + row[4]);
+                const F8 w = splat(1.0f) / (simd::load(column[kRhwColumn] + i) + row[kRhwColumn]);
                 for (unsigned ch = 0; ch < 4; ++ch) c[ch] = c[ch] * simd::select(smooth[ch], w, splat(1.0f));
             }
             I8 old = splatI(0);
-            if constexpr (B != FusedBlend::Off) old = loadPixels(out, n);
-            const I8 pixel = shade<kAlpha, B>(c, old);
+            if constexpr (B != FusedBlend::Off || D != FusedDepth::None) old = loadPixels(out, n);
+            I8 pixel = shade<kAlpha, B>(c, old);
+            if constexpr (D != FusedDepth::None) pixel = (pass & pixel) | (~pass & old);
             storePixels(out, pixel, n);
         }
     }
 }
 
-template <bool kAlpha, FusedBlend B>
+template <bool kAlpha, FusedBlend B, FusedDepth D>
 FusedKernelPair pairFor() {
-    return {&fillTriangle<kAlpha, B, false>, &fillTriangle<kAlpha, B, true>};
+    return {&fillTriangle<kAlpha, B, D, false>, &fillTriangle<kAlpha, B, D, true>};
 }
 
-template <bool kAlpha>
-FusedKernelPair byBlend(FusedBlend blend) {
-    switch (blend) {
-        case FusedBlend::Off: return pairFor<kAlpha, FusedBlend::Off>();
-        case FusedBlend::SrcAlphaInvSrcAlpha: return pairFor<kAlpha, FusedBlend::SrcAlphaInvSrcAlpha>();
-        case FusedBlend::SrcAlphaOne: return pairFor<kAlpha, FusedBlend::SrcAlphaOne>();
-        case FusedBlend::OneOne: return pairFor<kAlpha, FusedBlend::OneOne>();
+template <bool kAlpha, FusedBlend B>
+FusedKernelPair byDepth(FusedDepth depth) {
+    switch (depth) {
+        case FusedDepth::None: return pairFor<kAlpha, B, FusedDepth::None>();
+        case FusedDepth::Less: return pairFor<kAlpha, B, FusedDepth::Less>();
+        case FusedDepth::LessEqual: return pairFor<kAlpha, B, FusedDepth::LessEqual>();
+        case FusedDepth::LessNoWrite: return pairFor<kAlpha, B, FusedDepth::LessNoWrite>();
+        case FusedDepth::LessEqualNoWrite: return pairFor<kAlpha, B, FusedDepth::LessEqualNoWrite>();
     }
     return {nullptr, nullptr};
 }
 
-D3D8CPU_SIMD_INLINE FusedKernelPair kernelsFor(bool alpha, FusedBlend blend) {
-    return alpha ? byBlend<true>(blend) : byBlend<false>(blend);
+template <bool kAlpha>
+FusedKernelPair byBlend(FusedBlend blend, FusedDepth depth) {
+    switch (blend) {
+        case FusedBlend::Off: return byDepth<kAlpha, FusedBlend::Off>(depth);
+        case FusedBlend::SrcAlphaInvSrcAlpha: return byDepth<kAlpha, FusedBlend::SrcAlphaInvSrcAlpha>(depth);
+        case FusedBlend::SrcAlphaOne: return byDepth<kAlpha, FusedBlend::SrcAlphaOne>(depth);
+        case FusedBlend::OneOne: return byDepth<kAlpha, FusedBlend::OneOne>(depth);
+    }
+    return {nullptr, nullptr};
+}
+
+D3D8CPU_SIMD_INLINE FusedKernelPair kernelsFor(bool alpha, FusedBlend blend, FusedDepth depth) {
+    return alpha ? byBlend<true>(blend, depth) : byBlend<false>(blend, depth);
 }
 
 }  // namespace

@@ -12,6 +12,10 @@ namespace d3d8cpu::pipeline::kernels {
 // the generic path.
 enum class FusedBlend : uint8_t { Off, SrcAlphaInvSrcAlpha, SrcAlphaOne, OneOne };
 
+// The depth keys: a 24-bit depth in bits 31:8 of a 32-bit pixel (D24S8,
+// D24X8, D24X4S4), LESS or LESSEQUAL, written or not.
+enum class FusedDepth : uint8_t { None, Less, LessEqual, LessNoWrite, LessEqualNoWrite };
+
 // The widest span of columns one kernel call covers (a tile's width).
 constexpr int32_t kFusedMaxColumns = 64;
 
@@ -34,12 +38,15 @@ struct FusedTriangle {
     // diffuse) is {value, 0, 0} with smooth false, never divided by w.
     FusedPlane channel[4];
     bool smooth[4];
-    FusedPlane rhw;  // used by the perspective kernel only
+    FusedPlane rhw;    // used by the perspective kernel only
+    FusedPlane depth;  // used with a depth test only
 };
 
 struct FusedTarget {
     uint8_t* color;  // pixel (0, 0) of the X8R8G8B8 / A8R8G8B8 render target
     uint32_t pitch;
+    uint8_t* depth;  // pixel (0, 0) of the depth buffer, with a depth key
+    uint32_t depthPitch;
 };
 
 using FusedTriangleFn = void (*)(const FusedTarget& target, const FusedTriangle& triangle);
@@ -50,7 +57,7 @@ struct FusedKernelPair {
 };
 
 // The instances for a key, one per instruction set; both give the same bits.
-FusedKernelPair fusedKernelsSse2(bool alpha, FusedBlend blend);
-FusedKernelPair fusedKernelsAvx2(bool alpha, FusedBlend blend);
+FusedKernelPair fusedKernelsSse2(bool alpha, FusedBlend blend, FusedDepth depth);
+FusedKernelPair fusedKernelsAvx2(bool alpha, FusedBlend blend, FusedDepth depth);
 
 }  // namespace d3d8cpu::pipeline::kernels

@@ -3,6 +3,8 @@
 
 namespace d3d8cpu::pipeline::kernels {
 
-FusedKernelPair fusedKernelsSse2(bool alpha, FusedBlend blend) { return kernelsFor(alpha, blend); }
+FusedKernelPair fusedKernelsSse2(bool alpha, FusedBlend blend, FusedDepth depth) {
+    return kernelsFor(alpha, blend, depth);
+}
 
 }  // namespace d3d8cpu::pipeline::kernels
