@@ -3,6 +3,7 @@
 set_source_files_properties(vertex/tnl_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 set_source_files_properties(pixel/sampler_fast_argb8_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 set_source_files_properties(kernels/fused_fill_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+set_source_files_properties(raster/batch_interpolator_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 # The output fast paths: -fno-trapping-math lets the compiler turn the clamps
 # (compare-and-select) into SIMD max/min. It changes no result -- rounding and
 # operation order stay IEEE -- only whether floating-point exception flags
