@@ -52,6 +52,30 @@ inline int32_t clampEdge(int64_t f) {
     return static_cast<int32_t>(std::clamp(f, -kLimit, kLimit));
 }
 
+// Lanes whose three edge values (group origin value f[e] plus the lane's
+// offset) are all >= 0.
+inline uint32_t lanesInside(const int32_t f[3], const int32_t (&offsets)[3][kBatchPixels]) {
+#if defined(__SSE2__)
+    const __m128i f0 = _mm_set1_epi32(f[0]), f1 = _mm_set1_epi32(f[1]), f2 = _mm_set1_epi32(f[2]);
+    uint32_t negative = 0;
+    for (unsigned k = 0; k < kBatchPixels / 4; ++k) {
+        const __m128i a = _mm_add_epi32(f0, _mm_load_si128(reinterpret_cast<const __m128i*>(offsets[0]) + k));
+        const __m128i b = _mm_add_epi32(f1, _mm_load_si128(reinterpret_cast<const __m128i*>(offsets[1]) + k));
+        const __m128i c = _mm_add_epi32(f2, _mm_load_si128(reinterpret_cast<const __m128i*>(offsets[2]) + k));
+        const __m128i any = _mm_or_si128(_mm_or_si128(a, b), c);
+        negative |= uint32_t(_mm_movemask_ps(_mm_castsi128_ps(any))) << (4 * k);
+    }
+    return ~negative & 0xFFFFu;
+#else
+    uint32_t mask = 0;
+    for (unsigned i = 0; i < kBatchPixels; ++i) {
+        const int32_t any = (f[0] + offsets[0][i]) | (f[1] + offsets[1][i]) | (f[2] + offsets[2][i]);
+        mask |= uint32_t(any >= 0) << i;
+    }
+    return mask;
+#endif
+}
+
 struct TriangleCoverage {
     const EdgeFunction* edges;
     uint32_t samples;
@@ -67,28 +91,7 @@ struct TriangleCoverage {
         }
     }
 
-    // Lanes whose three edge values are all >= 0.
-    uint32_t inside(const int32_t f[3]) const {
-#if defined(__SSE2__)
-        const __m128i f0 = _mm_set1_epi32(f[0]), f1 = _mm_set1_epi32(f[1]), f2 = _mm_set1_epi32(f[2]);
-        uint32_t negative = 0;
-        for (unsigned k = 0; k < kBatchPixels / 4; ++k) {
-            const __m128i a = _mm_add_epi32(f0, _mm_load_si128(reinterpret_cast<const __m128i*>(offsets[0]) + k));
-            const __m128i b = _mm_add_epi32(f1, _mm_load_si128(reinterpret_cast<const __m128i*>(offsets[1]) + k));
-            const __m128i c = _mm_add_epi32(f2, _mm_load_si128(reinterpret_cast<const __m128i*>(offsets[2]) + k));
-            const __m128i any = _mm_or_si128(_mm_or_si128(a, b), c);
-            negative |= uint32_t(_mm_movemask_ps(_mm_castsi128_ps(any))) << (4 * k);
-        }
-        return ~negative & 0xFFFFu;
-#else
-        uint32_t mask = 0;
-        for (unsigned i = 0; i < kBatchPixels; ++i) {
-            const int32_t any = (f[0] + offsets[0][i]) | (f[1] + offsets[1][i]) | (f[2] + offsets[2][i]);
-            mask |= uint32_t(any >= 0) << i;
-        }
-        return mask;
-#endif
-    }
+    uint32_t inside(const int32_t f[3]) const { return lanesInside(f, offsets); }
 
     void operator()(int32_t qx, int32_t qy, uint32_t* masks) const {
         for (uint32_t s = 0; s < samples; ++s) {
@@ -189,7 +192,61 @@ void TileRasterizer::quads(const PixelRect& r, const Coverage& coverage) {
     }
 }
 
-void TileRasterizer::triangle(const PrimitiveSetup& p, const PixelRect& r) { quads(r, TriangleCoverage(p, m_state)); }
+void TileRasterizer::triangle(const PrimitiveSetup& p, const PixelRect& r) {
+    if (m_state.samples == 1) {
+        triangleSingleSample(p, r);
+    } else {
+        quads(r, TriangleCoverage(p, m_state));
+    }
+}
+
+inline void TileRasterizer::addQuadSingleSample(int32_t qx, int32_t qy, uint32_t bits) {
+    const unsigned q = m_quads++;
+    m_batch.coverage = (q == 0 ? 0 : m_batch.coverage) | bits << (4 * q);
+    m_samples.coverage[0] = m_batch.coverage;
+    for (unsigned i = 0; i < 4; ++i) {
+        m_batch.x[4 * q + i] = qx + int32_t(i & 1);
+        m_batch.y[4 * q + i] = qy + int32_t(i >> 1);
+    }
+    if (m_quads == kBatchQuads) flush();
+}
+
+// The same groups, lanes and quad order as quads(TriangleCoverage): the edge
+// value of a group origin is the exact int64 value stepped by -8 dy per
+// group, clamped as clampEdge does.
+void TileRasterizer::triangleSingleSample(const PrimitiveSetup& p, const PixelRect& r) {
+    alignas(16) int32_t offsets[3][kBatchPixels];
+    int64_t constants[3];
+    for (int e = 0; e < 3; ++e) {
+        constants[e] = p.edges[e].pixelConstant(m_state.sampleOffsets[0]);
+        for (unsigned i = 0; i < kBatchPixels; ++i) {
+            offsets[e][i] = p.edges[e].dx * laneY(i) - p.edges[e].dy * laneX(i);
+        }
+    }
+    const int32_t x0 = r.left & ~1, y0 = r.top & ~1;
+    for (int32_t qy = y0; qy < r.bottom; qy += 2) {
+        const uint32_t rows = (qy >= r.top ? kRowLanes[0] : 0u) | (qy + 1 < r.bottom ? kRowLanes[1] : 0u);
+        int64_t f[3];
+        for (int e = 0; e < 3; ++e) {
+            f[e] = int64_t(p.edges[e].dx) * qy - int64_t(p.edges[e].dy) * x0 + constants[e];
+        }
+        for (int32_t qx = x0; qx < r.right; qx += kGroupWidth) {
+            const int32_t clamped[3] = {clampEdge(f[0]), clampEdge(f[1]), clampEdge(f[2])};
+            for (int e = 0; e < 3; ++e) f[e] -= int64_t(p.edges[e].dy) * kGroupWidth;
+            uint32_t mask = lanesInside(clamped, offsets);
+            if (mask == 0) continue;
+            if (qx < r.left || qx + kGroupWidth > r.right) {
+                mask &= kColumnsBelow[clampColumn(r.right - qx, kGroupWidth)] &
+                        ~kColumnsBelow[clampColumn(r.left - qx, kGroupWidth)];
+            }
+            mask &= rows;
+            for (unsigned q = 0; q < kBatchQuads; ++q) {
+                const uint32_t bits = (mask >> (4 * q)) & 0xF;
+                if (bits != 0) addQuadSingleSample(qx + 2 * int32_t(q), qy, bits);
+            }
+        }
+    }
+}
 
 void TileRasterizer::rectangle(const PrimitiveSetup& p, const PixelRect& r) {
     quads(r, RectangleCoverage(p, m_state));

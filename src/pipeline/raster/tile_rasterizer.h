@@ -44,12 +44,16 @@ private:
     template <class Coverage>
     void quads(const PixelRect& r, const Coverage& coverage);
     void triangle(const PrimitiveSetup& p, const PixelRect& r);
+    // One sample per pixel: edge values stepped along each row of groups,
+    // quads appended from the lane mask.
+    void triangleSingleSample(const PrimitiveSetup& p, const PixelRect& r);
     void rectangle(const PrimitiveSetup& p, const PixelRect& r);
     void line(const PrimitiveSetup& p, const PixelRect& r);
 
     // Appends quad (qx, qy) (even coordinates) with per-sample lane masks
     // (4 bits each); flushes when the batch is full.
     void addQuad(int32_t qx, int32_t qy, const uint32_t* sampleBits);
+    void addQuadSingleSample(int32_t qx, int32_t qy, uint32_t bits);
     void flush();
 
     const SetupBuffer& m_setup;
