@@ -4,8 +4,11 @@
 #include "pipeline/renderer.h"
 
 #include <atomic>
+#include <optional>
 #include <span>
 
+#include "pipeline/geometry.h"
+#include "pipeline/kernels/fused_fill.h"
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/coordinate_wrap.h"
 #include "pipeline/pixel/pixel_shading.h"
@@ -51,6 +54,7 @@ struct TileWork {
     const DrawCall& draw;
     const VertexLayout& layout;
     PixelStages stages;
+    const kernels::FusedFill* fused;  // null: every primitive through the batch path
     std::atomic<size_t> next{0};
 
     // Renders tiles until none is left; each thread has its own rasteriser
@@ -59,6 +63,7 @@ struct TileWork {
         raster::TileRasterizer rasterizer(setup, interpolation, draw.raster,
                                           raster::BatchSink{&shadeAndOutput, &stages});
         raster::fillBatchDefaults(layout, draw.raster.pointSprite, rasterizer.batch());
+        if (fused) rasterizer.setFusedFill(fused);
         for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < tiles.size();) {
             const uint32_t tile = tiles[i];
             rasterizer.renderTile(bins.tileRect(tile), bins.primitives(tile));
@@ -88,7 +93,9 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
 
     const PixelShading shading(draw.pixel);  // kernels chosen once per draw, shared read-only
     const output::OutputStage output(target, m_reference);
-    TileWork work{m_setup, interpolation, m_bins, m_bins.activeTiles(), draw, m_primitives.layout, {&shading, &output}};
+    const auto fused = kernels::FusedFill::choose(draw, interpolation, m_reference);  // none: the batch path
+    TileWork work{m_setup, interpolation, m_bins, m_bins.activeTiles(), draw, m_primitives.layout, {&shading, &output},
+                  fused ? &*fused : nullptr};
     if (m_pool && m_bins.activeTiles().size() > 1 && boundsArea(m_setup, kInlinePixels) > kInlinePixels) {
         m_pool->run(work);
     } else {

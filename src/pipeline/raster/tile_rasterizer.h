@@ -13,6 +13,10 @@
 #include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
 
+namespace d3d8cpu::pipeline::kernels {
+class FusedFill;
+}
+
 namespace d3d8cpu::pipeline::raster {
 
 // Called once per batch (16 lanes); lanes without coverage are helper pixels
@@ -30,24 +34,33 @@ public:
     // The batch whose attribute defaults (fillBatchDefaults) persist between batches.
     PixelBatch& batch() { return m_batch; }
 
+    // Triangles go to `fused` (the draw's fused colour fill, shared read-only
+    // by every worker) instead of the batches; null: the batch path.
+    void setFusedFill(const kernels::FusedFill* fused) { m_fused = fused; }
+
     void renderTile(const PixelRect& tile, std::span<const uint32_t> primitives);
 
 private:
     template <class Coverage>
     void quads(const PixelRect& r, const Coverage& coverage);
     void triangle(const PrimitiveSetup& p, const PixelRect& r);
+    // One sample per pixel: edge values stepped along each row of groups,
+    // quads appended from the lane mask.
+    void triangleSingleSample(const PrimitiveSetup& p, const PixelRect& r);
     void rectangle(const PrimitiveSetup& p, const PixelRect& r);
     void line(const PrimitiveSetup& p, const PixelRect& r);
 
     // Appends quad (qx, qy) (even coordinates) with per-sample lane masks
     // (4 bits each); flushes when the batch is full.
     void addQuad(int32_t qx, int32_t qy, const uint32_t* sampleBits);
+    void addQuadSingleSample(int32_t qx, int32_t qy, uint32_t bits);
     void flush();
 
     const SetupBuffer& m_setup;
     const DrawInterpolation& m_interpolation;
     const RasterState& m_state;
     BatchSink m_sink;
+    const kernels::FusedFill* m_fused = nullptr;
 
     const PrimitiveSetup* m_primitive = nullptr;
     const InterpolationLayout* m_layout = nullptr;
