@@ -94,19 +94,59 @@ void shadeLanes(const PixelBatch& b, const uint32_t* old, uint32_t* out) {
     }
 }
 
+// quantizeDepth(depth, 2^24 - 1) of four lanes: MAXPS/MINPS are its two
+// selects (NaN reads 0), then d * (2^24 - 1) + 0.5 in double, truncated.
+inline __m128i quantizeDepth24x4(__m128 depth) {
+    const __m128 d = saturate4(depth);
+    const __m128d scale = _mm_set1_pd(16777215.0), half = _mm_set1_pd(0.5);
+    const __m128i low = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(_mm_cvtps_pd(d), scale), half));
+    const __m128i high = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(_mm_cvtps_pd(_mm_movehl_ps(d, d)), scale), half));
+    return _mm_unpacklo_epi64(low, high);
+}
+
+// The depth test and write of a fully covered quad (lanes TL, TR, BL, BR):
+// the compare on bits 31:8, the low byte kept. Returns the lanes that pass.
+template <FastDepth D>
+uint32_t depthQuad(uint8_t* top, uint32_t pitch, const float* depth) {
+    const __m128i stored = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(top)),
+                                              _mm_loadl_epi64(reinterpret_cast<const __m128i*>(top + pitch)));
+    const __m128i z = quantizeDepth24x4(_mm_loadu_ps(depth));
+    const __m128i s = _mm_srli_epi32(stored, 8);
+    const __m128i pass = depthFunc<D>() == CompareFunc::Less ? _mm_cmpgt_epi32(s, z)
+                                                             : _mm_xor_si128(_mm_cmpgt_epi32(z, s), _mm_set1_epi32(-1));
+    if constexpr (depthWrites<D>()) {
+        const __m128i written = _mm_or_si128(_mm_and_si128(stored, _mm_set1_epi32(0xFF)), _mm_slli_epi32(z, 8));
+        const __m128i out = _mm_or_si128(_mm_and_si128(pass, written), _mm_andnot_si128(pass, stored));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(top), out);
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(top + pitch), _mm_unpackhi_epi64(out, out));
+    }
+    return uint32_t(_mm_movemask_ps(_mm_castsi128_ps(pass)));
+}
+
 template <bool kAlpha, FastDepth D, FastBlend B>
 void fastOutput(const OutputContext& c, const PixelBatch& b, const SampleBatch& samples) {
     uint32_t lanes = b.coverage & samples.coverage[0];
     if constexpr (D != FastDepth::None) {
-        for (unsigned i = 0; i < N; ++i) {
-            if (!(lanes >> i & 1)) continue;
-            uint8_t* p = c.depth + size_t(b.y[i]) * c.depthPitch + size_t(b.x[i]) * 4;
-            const uint32_t stored = loadPixel(p, 4);
-            const uint32_t z = quantizeDepth(samples.depth[0][i], 0xFFFFFFu);
-            if (!compare<depthFunc<D>()>(z, stored >> 8)) {
-                lanes &= ~(1u << i);
-            } else if constexpr (depthWrites<D>()) {
-                storePixel(p, 4, (stored & 0xFFu) | z << 8);
+        for (unsigned q = 0; q < kBatchQuads; ++q) {
+            const uint32_t quad = lanes >> (4 * q) & 0xF;
+            if (quad == 0xF) {
+                // A whole quad: its two rows of two pixels at once.
+                uint8_t* top = c.depth + size_t(b.y[4 * q]) * c.depthPitch + size_t(b.x[4 * q]) * 4;
+                const uint32_t pass = depthQuad<D>(top, c.depthPitch, samples.depth[0] + 4 * q);
+                lanes &= ~((~pass & 0xFu) << (4 * q));
+                continue;
+            }
+            for (unsigned k = 0; k < 4; ++k) {
+                const unsigned i = 4 * q + k;
+                if (!(quad >> k & 1)) continue;
+                uint8_t* p = c.depth + size_t(b.y[i]) * c.depthPitch + size_t(b.x[i]) * 4;
+                const uint32_t stored = loadPixel(p, 4);
+                const uint32_t z = quantizeDepth(samples.depth[0][i], 0xFFFFFFu);
+                if (!compare<depthFunc<D>()>(z, stored >> 8)) {
+                    lanes &= ~(1u << i);
+                } else if constexpr (depthWrites<D>()) {
+                    storePixel(p, 4, (stored & 0xFFu) | z << 8);
+                }
             }
         }
     }
