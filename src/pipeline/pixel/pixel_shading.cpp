@@ -91,15 +91,17 @@ PixelShading::PixelShading(const PixelState& state) : m_state(state) {
 }
 
 void PixelShading::shade(PixelBatch& batch) const {
-    alignas(64) LaneArray current[4];
+    // CURRENT is a pointer: diffuse at first, then the last stage's result
+    // (two result registers in turn), so no stage copies it.
+    alignas(64) LaneArray results[2][4];
+    const LaneArray* current = batch.diffuse;
+    unsigned nextResult = 0;
     alignas(64) LaneArray temp[4];
     alignas(64) LaneArray texture[4];
     alignas(64) LaneArray previousTexture[4];
     alignas(64) LaneArray scratch[6][4];
-    alignas(64) LaneArray result[4];
     alignas(64) LaneArray coords[3];
     alignas(64) float du[kBatchPixels], dv[kBatchPixels], luminance[kBatchPixels];
-    copyRegister(batch.diffuse, current);
     // TEMP starts at 0 (reference §1.4.13); cleared only for draws that use it.
     if (m_usesTemp) std::memset(temp, 0, sizeof temp);
     if (m_usesPreModulate) std::memset(previousTexture, 0, sizeof previousTexture);
@@ -109,7 +111,11 @@ void PixelShading::shade(PixelBatch& batch) const {
         const StagePlan& p = m_plans[s];
         const LaneArray* tex = kNoTexture.value;
         if (p.samples) {
-            std::memcpy(coords, batch.texCoord[s], sizeof coords);
+            const LaneArray* stageCoords = batch.texCoord[s];
+            if (p.projectComponent >= 0 || perturbPending) {
+                std::memcpy(coords, batch.texCoord[s], sizeof coords);
+                stageCoords = coords;
+            }
             if (p.projectComponent >= 0) {
                 const float* q = batch.texCoord[s][p.projectComponent];
                 for (unsigned c = 0; c < 3; ++c)
@@ -121,7 +127,7 @@ void PixelShading::shade(PixelBatch& batch) const {
                     coords[1][i] += dv[i];
                 }
             }
-            p.sampler(p.binding, coords, texture);
+            p.sampler(p.binding, stageCoords, texture);
             if (luminancePending)
                 for (unsigned c = 0; c < 3; ++c)
                     for (unsigned i = 0; i < kBatchPixels; ++i) texture[c][i] *= luminance[i];
@@ -167,6 +173,7 @@ void PixelShading::shade(PixelBatch& batch) const {
             return nullptr;
         };
 
+        LaneArray* result = results[nextResult];
         const LaneArray* c[3] = {current, current, current};
         for (unsigned a = 0; a < 3; ++a)
             if (p.colorArgs >> a & 1) c[a] = resolve(p.colorArg[a], scratch[a]);
@@ -190,7 +197,12 @@ void PixelShading::shade(PixelBatch& batch) const {
                     p.alphaFn(a[0] + 3, a[1] + 3, a[2] + 3, factorOf(p.alphaFactor, a[1]), result + 3, 1);
             }
         }
-        copyRegister(result, p.toTemp ? temp : current);
+        if (p.toTemp) {
+            copyRegister(result, temp);
+        } else {
+            current = result;
+            nextResult ^= 1;
+        }
         if (p.colorOp == TextureOp::PreModulate) {
             copyRegister(tex, previousTexture);
             preModulatePending = true;
