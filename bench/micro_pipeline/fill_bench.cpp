@@ -1,12 +1,11 @@
 // Micro-benchmarks of whole fill paths below the API: a full-screen Gouraud
 // quad (two triangles) into a 1024x768 X8R8G8B8 target, opaque and with
-// SRCALPHA/INVSRCALPHA, through the fused colour fill (SSE2 and AVX2), the
+// SRCALPHA/INVSRCALPHA, through the fused colour fill (SSE2, AVX2, AVX-512), the
 // batch path with the output fast path, and the generic path (the REF
 // device's), in pixels per second.
 #include <benchmark/benchmark.h>
 
 #include <optional>
-#include <string_view>
 
 #include "core/resource_memory.h"
 #include "format/format_info.h"
@@ -23,7 +22,7 @@ namespace {
 
 constexpr int32_t kWidth = 1024, kHeight = 768;
 
-enum class FillPath { Generic, Batches, FusedSse2, FusedAvx2 };
+enum class FillPath { Generic, Batches, FusedSse2, FusedAvx2, FusedAvx512 };
 
 struct PixelStages {
     const PixelShading* shading;
@@ -75,13 +74,15 @@ void fillBench(benchmark::State& st, FillPath path, bool blend) {
     raster::TileRasterizer tiles(setup, interpolation, d.raster, raster::BatchSink{consume, &stages});
     raster::fillBatchDefaults(p.layout, false, tiles.batch());
     std::optional<kernels::FusedFill> fused;
-    if (path == FillPath::FusedSse2 || path == FillPath::FusedAvx2) {
+    if (path != FillPath::Generic && path != FillPath::Batches) {
         fused = kernels::FusedFill::choose(d, interpolation, false);
-        if (!fused || (path == FillPath::FusedAvx2 && fused->isa() != std::string_view("avx2"))) {
-            st.SkipWithError("kernel not available");
+        const kernels::FusedIsa isa = path == FillPath::FusedSse2   ? kernels::FusedIsa::Sse2
+                                      : path == FillPath::FusedAvx2 ? kernels::FusedIsa::Avx2
+                                                                    : kernels::FusedIsa::Avx512;
+        if (!fused || !fused->useIsa(isa)) {
+            st.SkipWithError("kernel not available on this CPU");
             return;
         }
-        if (path == FillPath::FusedSse2) fused->useSse2();
         tiles.setFusedFill(&*fused);
     }
     for (auto _ : st) {
@@ -91,18 +92,22 @@ void fillBench(benchmark::State& st, FillPath path, bool blend) {
     st.SetItemsProcessed(int64_t(st.iterations()) * kWidth * kHeight);
 }
 
+void BM_FillFusedAvx512(benchmark::State& st) { fillBench(st, FillPath::FusedAvx512, false); }
 void BM_FillFusedAvx2(benchmark::State& st) { fillBench(st, FillPath::FusedAvx2, false); }
 void BM_FillFusedSse2(benchmark::State& st) { fillBench(st, FillPath::FusedSse2, false); }
 void BM_FillBatches(benchmark::State& st) { fillBench(st, FillPath::Batches, false); }
 void BM_FillGeneric(benchmark::State& st) { fillBench(st, FillPath::Generic, false); }
+void BM_FillBlendFusedAvx512(benchmark::State& st) { fillBench(st, FillPath::FusedAvx512, true); }
 void BM_FillBlendFusedAvx2(benchmark::State& st) { fillBench(st, FillPath::FusedAvx2, true); }
 void BM_FillBlendFusedSse2(benchmark::State& st) { fillBench(st, FillPath::FusedSse2, true); }
 void BM_FillBlendBatches(benchmark::State& st) { fillBench(st, FillPath::Batches, true); }
 void BM_FillBlendGeneric(benchmark::State& st) { fillBench(st, FillPath::Generic, true); }
+BENCHMARK(BM_FillFusedAvx512);
 BENCHMARK(BM_FillFusedAvx2);
 BENCHMARK(BM_FillFusedSse2);
 BENCHMARK(BM_FillBatches);
 BENCHMARK(BM_FillGeneric);
+BENCHMARK(BM_FillBlendFusedAvx512);
 BENCHMARK(BM_FillBlendFusedAvx2);
 BENCHMARK(BM_FillBlendFusedSse2);
 BENCHMARK(BM_FillBlendBatches);

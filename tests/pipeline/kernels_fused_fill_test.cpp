@@ -4,7 +4,8 @@
 // -- drawn both ways into the same starting pixels must give the same bits,
 // and the same depth buffer, for every key (format, blend, depth test,
 // affine or perspective planes, Gouraud or flat, absent diffuse) and for the
-// SSE2 and the AVX2 kernels. Also which states choose it.
+// SSE2, AVX2 and AVX-512 builds (those the CPU runs). Also which states
+// choose it.
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -74,7 +75,7 @@ void fillRandom(const RenderTargetView& v, uint32_t seed) {
     }
 }
 
-enum class Path { Generic, Fused, FusedSse2 };
+enum class Path { Generic, FusedSse2, FusedAvx2, FusedAvx512 };
 
 void render(const ScreenPrimitives& primitives, const DrawCall& draw, Path path) {
     const raster::DrawInterpolation interpolation = raster::makeInterpolation(primitives.layout, draw.raster);
@@ -100,12 +101,23 @@ void render(const ScreenPrimitives& primitives, const DrawCall& draw, Path path)
     if (path != Path::Generic) {
         fused = FusedFill::choose(draw, interpolation, false);
         ASSERT_TRUE(fused.has_value());
-        if (path == Path::FusedSse2) fused->useSse2();
+        const kernels::FusedIsa isa = path == Path::FusedSse2   ? kernels::FusedIsa::Sse2
+                                      : path == Path::FusedAvx2 ? kernels::FusedIsa::Avx2
+                                                                : kernels::FusedIsa::Avx512;
+        ASSERT_TRUE(fused->useIsa(isa));
         tiles.setFusedFill(&*fused);
     }
     for (uint32_t t = 0; t < bins.tileCount(); ++t) {
         if (!bins.primitives(t).empty()) tiles.renderTile(bins.tileRect(t), bins.primitives(t));
     }
+}
+
+// The fused builds this CPU runs (SSE2 always).
+std::vector<Path> supportedPaths() {
+    std::vector<Path> paths = {Path::FusedSse2};
+    if (kernels::cpuSupports(kernels::FusedIsa::Avx2)) paths.push_back(Path::FusedAvx2);
+    if (kernels::cpuSupports(kernels::FusedIsa::Avx512)) paths.push_back(Path::FusedAvx512);
+    return paths;
 }
 
 struct Key {
@@ -190,8 +202,7 @@ TEST(FusedFill, GivesTheGenericPathsBitsForEveryKey) {
                 SCOPED_TRACE(testing::Message() << "format " << unsigned(key.format) << " blend " << key.blend << " "
                                                 << unsigned(key.src) << "/" << unsigned(key.dst) << " perspective "
                                                 << perspective << " flat " << flat);
-                expectSameBits(key, perspective, flat, true, Path::Fused, seed++);
-                expectSameBits(key, perspective, flat, true, Path::FusedSse2, seed++);
+                for (const Path path : supportedPaths()) expectSameBits(key, perspective, flat, true, path, seed++);
             }
         }
     }
@@ -204,8 +215,9 @@ TEST(FusedFill, GivesTheGenericPathsBitsWithADepthTest) {
             for (const bool perspective : {false, true}) {
                 SCOPED_TRACE(testing::Message() << "depth " << unsigned(depth.func) << " write " << depth.write
                                                 << " blend " << key.blend << " perspective " << perspective);
-                expectSameBits(key, perspective, false, true, Path::Fused, seed++, depth);
-                expectSameBits(key, perspective, false, true, Path::FusedSse2, seed++, depth);
+                for (const Path path : supportedPaths()) {
+                    expectSameBits(key, perspective, false, true, path, seed++, depth);
+                }
             }
         }
     }
@@ -214,8 +226,7 @@ TEST(FusedFill, GivesTheGenericPathsBitsWithADepthTest) {
 TEST(FusedFill, AbsentDiffuseIsWhite) {
     for (const Key& key : kKeys) {
         for (const bool perspective : {false, true}) {
-            expectSameBits(key, perspective, false, false, Path::Fused, 100);
-            expectSameBits(key, perspective, false, false, Path::FusedSse2, 101);
+            for (const Path path : supportedPaths()) expectSameBits(key, perspective, false, false, path, 100);
         }
     }
 }

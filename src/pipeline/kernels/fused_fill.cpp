@@ -88,12 +88,28 @@ uint16_t diffuseTarget(unsigned channel) {
                                  sizeof(float));
 }
 
-bool hasAvx2() {
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    return avx2;
+FusedKernelPair kernelsFor(FusedIsa isa, bool alpha, FusedBlend blend, FusedDepth depth) {
+    switch (isa) {
+        case FusedIsa::Avx512: return fusedKernelsAvx512(alpha, blend, depth);
+        case FusedIsa::Avx2: return fusedKernelsAvx2(alpha, blend, depth);
+        case FusedIsa::Sse2: break;
+    }
+    return fusedKernelsSse2(alpha, blend, depth);
 }
 
 }  // namespace
+
+bool cpuSupports(FusedIsa isa) {
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
+    switch (isa) {
+        case FusedIsa::Avx512: return avx512;
+        case FusedIsa::Avx2: return avx2;
+        case FusedIsa::Sse2: break;
+    }
+    return true;
+}
 
 std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::DrawInterpolation& interpolation,
                                            bool reference) {
@@ -124,15 +140,18 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
     f.m_alpha = hasAlpha;
     f.m_target = FusedTarget{c.color, c.colorPitch, c.depth, c.depthPitch};
     f.m_offset = draw.raster.sampleOffsets[0];
-    f.m_avx2 = hasAvx2();
-    f.m_kernels = f.m_avx2 ? fusedKernelsAvx2(hasAlpha, f.m_blend, f.m_depth)
-                             : fusedKernelsSse2(hasAlpha, f.m_blend, f.m_depth);
+    f.m_isa = cpuSupports(FusedIsa::Avx512) ? FusedIsa::Avx512
+              : cpuSupports(FusedIsa::Avx2) ? FusedIsa::Avx2
+                                            : FusedIsa::Sse2;
+    f.m_kernels = kernelsFor(f.m_isa, hasAlpha, f.m_blend, f.m_depth);
     return f;
 }
 
-void FusedFill::useSse2() {
-    m_avx2 = false;
-    m_kernels = fusedKernelsSse2(m_alpha, m_blend, m_depth);
+bool FusedFill::useIsa(FusedIsa isa) {
+    if (!cpuSupports(isa)) return false;
+    m_isa = isa;
+    m_kernels = kernelsFor(isa, m_alpha, m_blend, m_depth);
+    return true;
 }
 
 void FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const {

@@ -14,6 +14,11 @@
 
 namespace d3d8cpu::pipeline::kernels {
 
+enum class FusedIsa : uint8_t { Sse2, Avx2, Avx512 };
+
+// Whether this CPU (and its OS) runs `isa`.
+bool cpuSupports(FusedIsa isa);
+
 class FusedFill {
 public:
     // The fused fill for `draw`, or nothing when its state needs the generic
@@ -27,11 +32,10 @@ public:
     // the generic path gives them.
     void triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
 
-    // Which instruction set the kernels use ("avx2" or "sse2"), for tests.
-    const char* isa() const { return m_avx2 ? "avx2" : "sse2"; }
-
-    // Forces the SSE2 kernels (tests compare them with AVX2).
-    void useSse2();
+    // The instruction set of the kernels: the widest the CPU has, unless a
+    // test asks for another with useIsa (false: the CPU lacks it).
+    FusedIsa isa() const { return m_isa; }
+    bool useIsa(FusedIsa isa);
 
 private:
     FusedFill() = default;
@@ -41,7 +45,7 @@ private:
     bool m_alpha = false;
     FusedBlend m_blend = FusedBlend::Off;
     FusedDepth m_depth = FusedDepth::None;
-    bool m_avx2 = false;
+    FusedIsa m_isa = FusedIsa::Sse2;
     SampleOffset m_offset{};
     // Attribute plane of diffuse r, g, b, a (relative to the first attribute
     // plane), or -1; flat channels read m_flatPlane's value, absent ones 1.

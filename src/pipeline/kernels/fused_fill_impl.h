@@ -1,62 +1,106 @@
 // The fused colour-fill kernel, included once per instruction set (by
-// fused_fill_sse2.cpp and fused_fill_avx2.cpp): rows of a triangle as spans
-// found exactly from the edge functions, the diffuse planes evaluated as a
-// column term plus a row term (the generic interpolator's additions in its
-// order), saturated, blended and packed to 8:8:8:8 in registers.
-// Everything here has internal linkage or lives in simd8.h's per-ISA inline
-// namespace, so the two builds never share a definition.
+// fused_fill_sse2.cpp, fused_fill_avx2.cpp and fused_fill_avx512.cpp): rows
+// of a triangle as spans found exactly from the edge functions, the diffuse
+// planes evaluated as a column term plus a row term (the generic
+// interpolator's additions in its order), saturated, blended and packed to
+// 8:8:8:8 in registers. Eight lanes per vector (sixteen with AVX-512), as
+// compiler vectors; everything has internal linkage, so the builds never
+// share a definition.
 #pragma once
+
+#include <immintrin.h>
 
 #include <cstring>
 
 #include "pipeline/kernels/fused_fill_kernel.h"
-#include "pipeline/vertex/simd8.h"
+
+// The SSE2 build defines functions over 32-byte vectors; they are always
+// inlined, so GCC's note that such calls have another ABI does not apply.
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#elif defined(__GNUC__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
+#define D3D8CPU_FUSED_INLINE inline __attribute__((always_inline))
 
 namespace d3d8cpu::pipeline::kernels {
 namespace {
 
-using simd::F8;
-using simd::I8;
-using simd::kLanes;
-using simd::splat;
-using simd::splatI;
+#if defined(__AVX512F__)
+constexpr unsigned kLanes = 16;
+#else
+constexpr unsigned kLanes = 8;
+#endif
+
+typedef float Floats __attribute__((vector_size(4 * kLanes)));
+typedef int32_t Ints __attribute__((vector_size(4 * kLanes)));
+typedef double Doubles __attribute__((vector_size(8 * kLanes)));
 
 constexpr int32_t kColumns = kFusedMaxColumns + int32_t(kLanes);  // room for the last vector's overhang
 
+D3D8CPU_FUSED_INLINE Floats splat(float v) {
+    Floats r;
+    for (unsigned k = 0; k < kLanes; ++k) r[k] = v;
+    return r;
+}
+D3D8CPU_FUSED_INLINE Ints splatI(int32_t v) {
+    Ints r;
+    for (unsigned k = 0; k < kLanes; ++k) r[k] = v;
+    return r;
+}
+D3D8CPU_FUSED_INLINE Doubles splatD(double v) {
+    Doubles r;
+    for (unsigned k = 0; k < kLanes; ++k) r[k] = v;
+    return r;
+}
+D3D8CPU_FUSED_INLINE Floats load(const float* p) {
+    Floats r;
+    std::memcpy(&r, p, sizeof r);
+    return r;
+}
+D3D8CPU_FUSED_INLINE void store(float* p, Floats v) { std::memcpy(p, &v, sizeof v); }
+// mask lanes are all ones or all zeros
+D3D8CPU_FUSED_INLINE Floats select(Ints mask, Floats a, Floats b) { return (Floats)((mask & (Ints)a) | (~mask & (Ints)b)); }
+
 // Floor of a / b for b > 0.
-D3D8CPU_SIMD_INLINE int64_t floorDivide(int64_t a, int64_t b) {
+D3D8CPU_FUSED_INLINE int64_t floorDivide(int64_t a, int64_t b) {
     const int64_t q = a / b;
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
-D3D8CPU_SIMD_INLINE I8 loadPixels(const uint32_t* p, int32_t n) {
-    I8 v = splatI(0);
+D3D8CPU_FUSED_INLINE Ints loadPixels(const uint32_t* p, int32_t n) {
+    Ints v = splatI(0);
     if (n == int32_t(kLanes)) std::memcpy(&v, p, sizeof v);
     else std::memcpy(&v, p, size_t(n) * 4);
     return v;
 }
 
-D3D8CPU_SIMD_INLINE void storePixels(uint32_t* p, I8 v, int32_t n) {
+D3D8CPU_FUSED_INLINE void storePixels(uint32_t* p, Ints v, int32_t n) {
     if (n == int32_t(kLanes)) std::memcpy(p, &v, sizeof v);
     else std::memcpy(p, &v, size_t(n) * 4);
 }
-
-typedef double D8 __attribute__((vector_size(64)));
 
 // v / 255 of an 8-bit channel, as the format layer's division gives it: the
 // product in double is within 2^-52 of v / 255, which is never that close to
 // the midpoint between two floats (v / 255 has denominator 255), so rounding
 // it to float gives the correctly rounded quotient -- without a divide.
-D3D8CPU_SIMD_INLINE F8 decode(I8 pixels, int shift) {
-    const D8 v = __builtin_convertvector((pixels >> shift) & splatI(0xFF), D8);
-    const D8 k = {1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0};
-    return __builtin_convertvector(v * k, F8);
+D3D8CPU_FUSED_INLINE Floats decode(Ints pixels, int shift) {
+    const Doubles v = __builtin_convertvector((pixels >> shift) & splatI(0xFF), Doubles);
+    return __builtin_convertvector(v * splatD(1.0 / 255.0), Floats);
 }
 
 // saturate() of output_ops.h as MAXPS then MINPS: MAXPS(f, 0) returns 0 for
 // NaN, exactly the first select, and MINPS(t, 1) the second.
-D3D8CPU_SIMD_INLINE F8 saturate(F8 f) {
-#if defined(__AVX__)
+D3D8CPU_FUSED_INLINE Floats saturate(Floats f) {
+#if defined(__AVX512F__)
+    __m512 v;
+    std::memcpy(&v, &f, sizeof v);
+    // The zero-masking forms with every lane selected: the plain ones start
+    // from an undefined vector, which GCC 12 warns about.
+    v = _mm512_maskz_min_ps(0xFFFF, _mm512_maskz_max_ps(0xFFFF, v, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+    std::memcpy(&f, &v, sizeof v);
+#elif defined(__AVX__)
     __m256 v;
     std::memcpy(&v, &f, sizeof v);
     v = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
@@ -71,16 +115,16 @@ D3D8CPU_SIMD_INLINE F8 saturate(F8 f) {
 }
 
 // unorm8 of a saturated value: the truncation of f * 255 + 0.5 (output_ops.h).
-D3D8CPU_SIMD_INLINE I8 encode(F8 f) { return __builtin_convertvector(f * splat(255.0f) + splat(0.5f), I8); }
+D3D8CPU_FUSED_INLINE Ints encode(Floats f) { return __builtin_convertvector(f * splat(255.0f) + splat(0.5f), Ints); }
 
 template <FusedBlend B>
-D3D8CPU_SIMD_INLINE F8 sourceFactor(F8 sa) {
+D3D8CPU_FUSED_INLINE Floats sourceFactor(Floats sa) {
     if constexpr (B == FusedBlend::OneOne) return splat(1.0f);
     else return sa;
 }
 
 template <FusedBlend B>
-D3D8CPU_SIMD_INLINE F8 destFactor(F8 sa) {
+D3D8CPU_FUSED_INLINE Floats destFactor(Floats sa) {
     if constexpr (B == FusedBlend::SrcAlphaInvSrcAlpha) return splat(1.0f) - sa;
     else return splat(1.0f);
 }
@@ -89,14 +133,14 @@ D3D8CPU_SIMD_INLINE F8 destFactor(F8 sa) {
 // blend s * sf + d * df, saturate, encode; X8 targets store alpha 0xFF and
 // read destination alpha 1.
 template <bool kAlpha, FusedBlend B>
-D3D8CPU_SIMD_INLINE I8 shade(const F8 (&c)[4], I8 old) {
+D3D8CPU_FUSED_INLINE Ints shade(const Floats (&c)[4], Ints old) {
     constexpr int kShift[4] = {16, 8, 0, 24};
-    const F8 sa = saturate(c[3]);
-    I8 pixel = kAlpha ? splatI(0) : splatI(int32_t(0xFF000000u));
+    const Floats sa = saturate(c[3]);
+    Ints pixel = kAlpha ? splatI(0) : splatI(int32_t(0xFF000000u));
     for (unsigned ch = 0; ch < (kAlpha ? 4u : 3u); ++ch) {
-        F8 o = ch == 3 ? sa : saturate(c[ch]);
+        Floats o = ch == 3 ? sa : saturate(c[ch]);
         if constexpr (B != FusedBlend::Off) {
-            const F8 d = ch == 3 ? (kAlpha ? decode(old, 24) : splat(1.0f)) : decode(old, kShift[ch]);
+            const Floats d = ch == 3 ? (kAlpha ? decode(old, 24) : splat(1.0f)) : decode(old, kShift[ch]);
             o = saturate(o * sourceFactor<B>(sa) + d * destFactor<B>(sa));
         }
         pixel = pixel | (encode(o) << kShift[ch]);
@@ -109,11 +153,9 @@ constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqua
 
 // quantizeDepth (output_ops.h) for 24 bits: saturate, then in double
 // d * (2^24 - 1) + 0.5, truncated.
-D3D8CPU_SIMD_INLINE I8 quantizeDepth24(F8 depth) {
-    const D8 d = __builtin_convertvector(saturate(depth), D8);
-    const D8 scale = {16777215.0, 16777215.0, 16777215.0, 16777215.0, 16777215.0, 16777215.0, 16777215.0, 16777215.0};
-    const D8 half = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
-    return __builtin_convertvector(d * scale + half, I8);
+D3D8CPU_FUSED_INLINE Ints quantizeDepth24(Floats depth) {
+    const Doubles d = __builtin_convertvector(saturate(depth), Doubles);
+    return __builtin_convertvector(d * splatD(16777215.0) + splatD(0.5), Ints);
 }
 
 constexpr unsigned kRhwColumn = 4, kDepthColumn = 5;
@@ -125,14 +167,14 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const FusedPlane* planes[6] = {&t.channel[0], &t.channel[1], &t.channel[2], &t.channel[3], &t.rhw, &t.depth};
     bool used[6] = {true, true, true, true, kPerspective, D != FusedDepth::None};
     for (int32_t i = 0; i < width; i += int32_t(kLanes)) {
-        I8 x = splatI(t.left + i);
+        Ints x = splatI(t.left + i);
         for (unsigned k = 0; k < kLanes; ++k) x[k] += int32_t(k);
-        const F8 fx = __builtin_convertvector(x, F8) - splat(t.x0);
+        const Floats fx = __builtin_convertvector(x, Floats) - splat(t.x0);
         for (unsigned p = 0; p < 6; ++p) {
-            if (used[p]) simd::store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
+            if (used[p]) store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
         }
     }
-    I8 smooth[4];
+    Ints smooth[4];
     for (unsigned c = 0; c < 4; ++c) smooth[c] = splatI(t.smooth[c] ? -1 : 0);
 
     for (int32_t y = t.top; y < t.bottom; ++y) {
@@ -153,7 +195,7 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
         if (left >= right) continue;
 
         const float fy = static_cast<float>(y) - t.y0;
-        F8 row[6];
+        Floats row[6];
         for (unsigned p = 0; p < 6; ++p) row[p] = used[p] ? splat(planes[p]->dady * fy) : splat(0.0f);
         uint32_t* out = reinterpret_cast<uint32_t*>(target.color + size_t(y) * target.pitch) + left;
         uint32_t* depthOut = nullptr;
@@ -163,14 +205,14 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
         for (int32_t x = left; x < right; x += int32_t(kLanes), out += kLanes) {
             const int32_t n = right - x < int32_t(kLanes) ? right - x : int32_t(kLanes);
             const int32_t i = x - t.left;
-            I8 pass = splatI(-1);
+            Ints pass = splatI(-1);
             if constexpr (D != FusedDepth::None) {
-                const I8 stored = loadPixels(depthOut, n);
-                const I8 z = quantizeDepth24(simd::load(column[kDepthColumn] + i) + row[kDepthColumn]);
-                const I8 s = (stored >> 8) & splatI(0xFFFFFF);
+                const Ints stored = loadPixels(depthOut, n);
+                const Ints z = quantizeDepth24(load(column[kDepthColumn] + i) + row[kDepthColumn]);
+                const Ints s = (stored >> 8) & splatI(0xFFFFFF);
                 pass = D == FusedDepth::Less || D == FusedDepth::LessNoWrite ? z < s : z <= s;
                 if constexpr (kDepthWrites<D>) {
-                    const I8 written = (stored & splatI(0xFF)) | (z << 8);
+                    const Ints written = (stored & splatI(0xFF)) | (z << 8);
                     storePixels(depthOut, (pass & written) | (~pass & stored), n);
                 }
                 depthOut += kLanes;
@@ -178,15 +220,15 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 for (unsigned k = 0; k < kLanes; ++k) any = any || pass[k] != 0;
                 if (!any) continue;
             }
-            F8 c[4];
-            for (unsigned ch = 0; ch < 4; ++ch) c[ch] = simd::load(column[ch] + i) + row[ch];
+            Floats c[4];
+            for (unsigned ch = 0; ch < 4; ++ch) c[ch] = load(column[ch] + i) + row[ch];
             if constexpr (kPerspective) {
-                const F8 w = splat(1.0f) / (simd::load(column[kRhwColumn] + i) + row[kRhwColumn]);
-                for (unsigned ch = 0; ch < 4; ++ch) c[ch] = c[ch] * simd::select(smooth[ch], w, splat(1.0f));
+                const Floats w = splat(1.0f) / (load(column[kRhwColumn] + i) + row[kRhwColumn]);
+                for (unsigned ch = 0; ch < 4; ++ch) c[ch] = c[ch] * select(smooth[ch], w, splat(1.0f));
             }
-            I8 old = splatI(0);
+            Ints old = splatI(0);
             if constexpr (B != FusedBlend::Off || D != FusedDepth::None) old = loadPixels(out, n);
-            I8 pixel = shade<kAlpha, B>(c, old);
+            Ints pixel = shade<kAlpha, B>(c, old);
             if constexpr (D != FusedDepth::None) pixel = (pass & pixel) | (~pass & old);
             storePixels(out, pixel, n);
         }
@@ -221,7 +263,7 @@ FusedKernelPair byBlend(FusedBlend blend, FusedDepth depth) {
     return {nullptr, nullptr};
 }
 
-D3D8CPU_SIMD_INLINE FusedKernelPair kernelsFor(bool alpha, FusedBlend blend, FusedDepth depth) {
+D3D8CPU_FUSED_INLINE FusedKernelPair kernelsFor(bool alpha, FusedBlend blend, FusedDepth depth) {
     return alpha ? byBlend<true>(blend, depth) : byBlend<false>(blend, depth);
 }
 

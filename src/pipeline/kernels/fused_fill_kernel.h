@@ -56,8 +56,9 @@ struct FusedKernelPair {
     FusedTriangleFn perspective;  // planes hold value / w
 };
 
-// The instances for a key, one per instruction set; both give the same bits.
+// The instances for a key, one per instruction set; all give the same bits.
 FusedKernelPair fusedKernelsSse2(bool alpha, FusedBlend blend, FusedDepth depth);
 FusedKernelPair fusedKernelsAvx2(bool alpha, FusedBlend blend, FusedDepth depth);
+FusedKernelPair fusedKernelsAvx512(bool alpha, FusedBlend blend, FusedDepth depth);
 
 }  // namespace d3d8cpu::pipeline::kernels
