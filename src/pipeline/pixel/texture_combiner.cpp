@@ -12,17 +12,6 @@ namespace {
 
 inline float sat(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
-// sat on a whole lane array (max before min: NaN reads 0, as in sat).
-inline void saturate(float* v) {
-#if defined(__SSE2__)
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-    for (unsigned i = 0; i < kBatchPixels; i += 4)
-        _mm_storeu_ps(v + i, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(v + i), zero), one));
-#else
-    for (unsigned i = 0; i < kBatchPixels; ++i) v[i] = sat(v[i]);
-#endif
-}
-
 // One kernel per operation: `Formula` maps (a0, a1, a2, factor) to the
 // result, then the stage clamps it (a separate pass: the clamp's selects kept
 // the compiler from vectorising the formula).
@@ -37,14 +26,14 @@ void kernel(const LaneArray* a0, const LaneArray* a1, const LaneArray* a2, const
     const float* f = factor ? factor : kNoFactor;
     for (unsigned c = 0; c < channels; ++c) {
 #if defined(__SSE2__)
+        // The clamp as MAXPS then MINPS: NaN reads 0, as in sat.
         for (unsigned i = 0; i < kBatchPixels; i += 4) {
             const __m128 r = Formula::apply(_mm_loadu_ps(a0[c] + i), _mm_loadu_ps(a1[c] + i), _mm_loadu_ps(a2[c] + i),
                                             _mm_loadu_ps(f + i));
             _mm_storeu_ps(out[c] + i, _mm_min_ps(_mm_max_ps(r, _mm_setzero_ps()), _mm_set1_ps(1.0f)));
         }
 #else
-        for (unsigned i = 0; i < kBatchPixels; ++i) out[c][i] = Formula::apply(a0[c][i], a1[c][i], a2[c][i], f[i]);
-        saturate(out[c]);
+        for (unsigned i = 0; i < kBatchPixels; ++i) out[c][i] = sat(Formula::apply(a0[c][i], a1[c][i], a2[c][i], f[i]));
 #endif
     }
 }
