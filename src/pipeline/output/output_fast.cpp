@@ -154,8 +154,17 @@ void fastOutput(const OutputContext& c, const PixelBatch& b, const SampleBatch& 
     // Quads are 2x2 at even coordinates: a quad's two rows are 8 bytes each.
     alignas(64) uint32_t dst[N] = {}, out[N];
     if constexpr (B != FastBlend::Off) {
-        for (unsigned i = 0; i < N; ++i) {
-            if (lanes >> i & 1) dst[i] = loadPixel(c.color + size_t(b.y[i]) * c.colorPitch + size_t(b.x[i]) * 4, 4);
+        for (unsigned q = 0; q < kBatchQuads; ++q) {
+            const uint32_t quad = lanes >> (4 * q) & 0xF;
+            const uint8_t* top = c.color + size_t(b.y[4 * q]) * c.colorPitch + size_t(b.x[4 * q]) * 4;
+            if (quad == 0xF) {
+                std::memcpy(&dst[4 * q], top, 8);
+                std::memcpy(&dst[4 * q + 2], top + c.colorPitch, 8);
+                continue;
+            }
+            for (unsigned k = 0; k < 4; ++k) {
+                if (quad >> k & 1) dst[4 * q + k] = loadPixel(top + (k >> 1) * c.colorPitch + (k & 1) * 4, 4);
+            }
         }
     }
     shadeLanes<kAlpha, B>(b, dst, out);
