@@ -7,6 +7,8 @@
 // last stage when enabled; then fog.
 #include "pipeline/pixel/pixel_shading.h"
 
+#include <emmintrin.h>
+
 #include <cstring>
 
 namespace d3d8cpu::pipeline {
@@ -211,10 +213,13 @@ void PixelShading::shade(PixelBatch& batch) const {
 
     copyRegister(current, batch.color);
     if (m_state.specularEnable) {
+        // sum < 1 ? (sum > 0 ? sum : 0) : 1 as MINPS then MAXPS (NaN reads 1
+        // in both); the compiler made slow blends of the selects.
+        const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
         for (unsigned k = 0; k < 3; ++k)
-            for (unsigned i = 0; i < kBatchPixels; ++i) {
-                const float sum = batch.color[k][i] + batch.specular[k][i];
-                batch.color[k][i] = sum < 1.0f ? (sum > 0.0f ? sum : 0.0f) : 1.0f;
+            for (unsigned i = 0; i < kBatchPixels; i += 4) {
+                const __m128 sum = _mm_add_ps(_mm_loadu_ps(batch.color[k] + i), _mm_loadu_ps(batch.specular[k] + i));
+                _mm_storeu_ps(batch.color[k] + i, _mm_max_ps(_mm_min_ps(sum, one), zero));
             }
     }
     if (m_fog) m_fog(m_state.fog, batch.fog, batch.color);
