@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <ctime>
 #include <string>
 #include <thread>
 #include <vector>
@@ -83,13 +84,22 @@ bool createDevice(const Options& o, Device& d) {
                                          D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp, &d.device));
 }
 
-// One frame; `drawMs` receives the time the API thread spent in the scene's
-// draw calls (and the state calls between them).
-bool frame(IDirect3DDevice8* device, d3d8bench::Scene& scene, double* drawMs = nullptr) {
+// CPU time of the calling thread, ms.
+double threadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+// One frame; `drawMs` / `drawCpuMs` receive the wall and CPU time the API
+// thread spent in the scene's draw calls (and the state calls between them).
+bool frame(IDirect3DDevice8* device, d3d8bench::Scene& scene, double* drawMs = nullptr, double* drawCpuMs = nullptr) {
     if (FAILED(device->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0x00202040, 1.0f, 0))) return false;
     if (FAILED(device->BeginScene())) return false;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = threadCpuMs();
     const bool drawn = scene.draw(device);
+    if (drawCpuMs) *drawCpuMs = threadCpuMs() - c0;
     if (drawMs) *drawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (FAILED(device->EndScene())) return false;
     return drawn && SUCCEEDED(device->Present(nullptr, nullptr, nullptr, nullptr));
@@ -162,15 +172,16 @@ void runScene(const Options& o, const std::string& name) {
         std::printf("\"skipped\":\"%s\"}\n", why.c_str());
         return;
     }
-    std::vector<double> times, drawTimes;
+    std::vector<double> times, drawTimes, drawCpuTimes;
     const auto start = std::chrono::steady_clock::now();
     while (int(times.size()) < o.frames ||
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < o.minTime) {
         const auto t0 = std::chrono::steady_clock::now();
-        double drawMs = 0;
-        frame(d.device, *scene, &drawMs);
+        double drawMs = 0, drawCpuMs = 0;
+        frame(d.device, *scene, &drawMs, &drawCpuMs);
         times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         drawTimes.push_back(drawMs);
+        drawCpuTimes.push_back(drawCpuMs);
     }
     const size_t n = times.size();
     const double median = medianOf(times);
@@ -181,10 +192,14 @@ void runScene(const Options& o, const std::string& name) {
         std::printf("\"mpix_per_s\":null,");
     }
     // API-thread time per draw call: the median frame's draw section over the
-    // frame's draw calls (with immediate rendering it includes the rendering).
-    std::printf("\"triangles\":%ld,\"draw_calls\":%ld,\"api_us_per_draw\":%.3f,\"threads\":%d}\n",
-                scene->triangles(), scene->drawCalls(), medianOf(drawTimes) * 1e3 / double(scene->drawCalls()),
-                o.threads > 0 ? o.threads : threadsInEffect());
+    // frame's draw calls, wall clock (waits for room in the draw queue
+    // included) and the API thread's CPU time. With one thread draws render
+    // on the API thread, so both include the rendering.
+    const double draws = double(scene->drawCalls());
+    std::printf("\"triangles\":%ld,\"draw_calls\":%ld,\"api_us_per_draw\":%.3f,\"api_cpu_us_per_draw\":%.3f,"
+                "\"threads\":%d}\n",
+                scene->triangles(), scene->drawCalls(), medianOf(drawTimes) * 1e3 / draws,
+                medianOf(drawCpuTimes) * 1e3 / draws, o.threads > 0 ? o.threads : threadsInEffect());
     std::fflush(stdout);
     if (!o.out.empty() && !writePicture(d.device, o, name)) std::fprintf(stderr, "d3d8-bench: cannot write %s.png\n", name.c_str());
 }

@@ -74,6 +74,8 @@ void BaseTexture::prepareForDraw() {
     for (UINT face = 0; face < faceCount(); ++face) {
         DirtyRegion& region = m_dirty[face];
         if (region.isEmpty()) continue;
+        // The upload writes the device copy queued draws may sample.
+        if (!changed) device().flushRendering();
         for (UINT level = 0; level < levelCount(); ++level) {
             const format::SurfaceLayout& layout = m_layout.at(face, level).layout;
             const TexelBox box = region.forLevel(level, layout.width, layout.height, layout.depth);

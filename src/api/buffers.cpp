@@ -32,6 +32,10 @@ BufferStorage::~BufferStorage() { m_device.releaseVideoMemory(m_videoMemory); }
 HRESULT BufferStorage::lock(const char* method, UINT offset, UINT size, BYTE** data, DWORD flags) {
     (void)size;
     if (data == nullptr) return invalidCall("%s: NULL data pointer", method);
+    // Queued draws read the buffer: a lock that may write where they read
+    // waits for them. READONLY does not write, NOOVERWRITE promises not to
+    // touch what pending draws use (reference §2.4 on the flags).
+    if ((flags & (D3DLOCK_READONLY | D3DLOCK_NOOVERWRITE)) == 0) m_device.flushRendering();
     if (offset > m_memory->size()) {
         *data = nullptr;
         return invalidCall("%s: offset %u beyond the %zu-byte buffer", method, offset, m_memory->size());

@@ -23,7 +23,7 @@
 
 namespace d3d8cpu::pipeline {
 struct DrawCall;
-class Renderer;
+class DrawQueue;
 }
 
 namespace d3d8cpu::api {
@@ -226,6 +226,11 @@ public:
     const D3DDEVICE_CREATION_PARAMETERS& creationParameters() const { return m_creation; }
     // The renderer's thread count, fixed at creation (D3D8CPU_THREADS).
     unsigned renderThreads() const { return m_threads; }
+    // Waits until every queued draw is rendered and folds their clip codes
+    // into the clip status. Called before anything reads or writes memory a
+    // queued draw may use (locks, copies, Clear, Present, ...; see
+    // ARCHITECTURE.md, "Threads and the front end").
+    void flushRendering();
     // D3DCREATE_PUREDEVICE: the Get* calls that return state are refused.
     bool isPure() const { return (m_creation.BehaviorFlags & D3DCREATE_PUREDEVICE) != 0; }
 
@@ -298,9 +303,9 @@ private:
     D3DGAMMARAMP m_gammaRamp = identityGammaRamp();
     CursorState m_cursor;
 
-    // the software renderer (made by the first draw; shared_ptr so that this
-    // header needs no pipeline types)
-    std::shared_ptr<pipeline::Renderer> m_renderer;
+    // the software renderer and its queue of frozen draws (made by the first
+    // draw; shared_ptr so that this header needs no pipeline types)
+    std::shared_ptr<pipeline::DrawQueue> m_renderer;
     // Sampled views of the bound textures, reused from draw to draw.
     std::unique_ptr<SampledTextureCache> m_sampledTextures;
     // The UP draws' copies of the user arrays, reused while no draw holds them.

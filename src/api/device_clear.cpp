@@ -33,6 +33,7 @@ format::Surface colourTarget(const Surface& surface) {
 
 HRESULT Device::Clear(DWORD rect_count, const D3DRECT* rects, DWORD flags, D3DCOLOR color, float z, DWORD stencil) {
     auto guard = lock();
+    flushRendering();  // queued draws write the targets first
     Surface* target = m_renderTarget.get();
     Surface* depth = m_depthStencil.get();
     const bool clearTarget = (flags & D3DCLEAR_TARGET) != 0;

@@ -24,6 +24,7 @@ D3DGAMMARAMP identityGammaRamp() {
 HRESULT Device::SetCursorProperties(UINT XHotSpot, UINT YHotSpot, IDirect3DSurface8* pCursorBitmap) {
     auto guard = lock();
     if (pCursorBitmap == nullptr) return invalidCall("SetCursorProperties: NULL cursor surface");
+    flushRendering();  // the bitmap may be a target of queued draws
     // Surface is the one class behind IDirect3DSurface8 (reached without
     // Surface's own type information, which lives with its destructor).
     auto* cursorInterface = find<IDirect3DSurface8>(pCursorBitmap);

@@ -211,6 +211,7 @@ HRESULT Device::ProcessVertices(UINT SrcStartIndex, UINT DestIndex, UINT VertexC
                                 IDirect3DVertexBuffer8* pDestBuffer, DWORD Flags) {
     auto guard = lock();
     if (isPure()) return invalidCall("ProcessVertices: not available on a pure device");
+    flushRendering();  // queued draws may read the destination; the clip status in order
     const DWORD behavior = m_creation.BehaviorFlags;
     const bool software = (behavior & D3DCREATE_SOFTWARE_VERTEXPROCESSING) ||
                           ((behavior & D3DCREATE_MIXED_VERTEXPROCESSING) &&

@@ -1,11 +1,12 @@
 // A validated draw: frozen (geometry, pixel, output) into a DrawCall that
-// holds everything it reads and writes, then rendered; its vertices' clip
-// codes go into the device's clip status. The REF device renders with the
-// generic kernels only, on one thread.
+// holds everything it reads and writes, then queued for the render thread
+// (rendered at once with one thread, and by the REF device with the generic
+// kernels). flushRendering waits for the queue and takes the draws' clip codes
+// into the device's clip status.
 #include "api/device.h"
 #include "api/surface.h"
 #include "pipeline/draw_call.h"
-#include "pipeline/renderer.h"
+#include "pipeline/scene/draw_queue.h"
 
 namespace d3d8cpu::api {
 
@@ -15,25 +16,25 @@ HRESULT Device::submitDraw(const DrawRequest& request) {
     freezeGeometry(request, draw);
     freezePixel(draw);
     if (!m_renderer) {
-        m_renderer = std::make_shared<pipeline::Renderer>(
+        m_renderer = std::make_shared<pipeline::DrawQueue>(
             pipeline::RendererOptions{m_creation.DeviceType == D3DDEVTYPE_REF, m_threads});
     }
-    const pipeline::DrawOutcome outcome = m_renderer->draw(draw);
-    // D3DCLIPSTATUS8: the union ORs the draw's vertex clip codes in, the
-    // intersection ANDs them in; with D3DRS_CLIPPING FALSE both are zero.
-    using ClipCodes = pipeline::ScreenPrimitives::ClipCodes;
-    if (outcome.clipCodes == ClipCodes::Computed) {
-        m_state.clipStatus.ClipUnion |= outcome.clipUnion;
-        m_state.clipStatus.ClipIntersection &= outcome.clipIntersection;
-    } else if (outcome.clipCodes == ClipCodes::Disabled) {
-        m_state.clipStatus = D3DCLIPSTATUS8{0, 0};
-    }
-    // Texture levels rendered into tell their texture (caches, dirty state).
-    const pipeline::PixelRect& r = draw.raster.scissor;
+    const pipeline::PixelRect r = draw.raster.scissor;
+    const bool depthStencil = bool(draw.output.depthStencil);
+    m_renderer->submit(std::move(draw));
+    // Texture levels rendered into tell their texture (caches, dirty state);
+    // what a queued draw will write counts as changed from now on.
     const TexelBox box{uint32_t(r.left), uint32_t(r.top), 0, uint32_t(r.right), uint32_t(r.bottom), 1};
     m_renderTarget->contentsChanged(box);
-    if (draw.output.depthStencil) m_depthStencil->contentsChanged(box);
+    if (depthStencil) m_depthStencil->contentsChanged(box);
     return D3D_OK;
+}
+
+void Device::flushRendering() {
+    if (!m_renderer) return;
+    // D3DCLIPSTATUS8: the union ORs the draws' vertex clip codes in, the
+    // intersection ANDs them in; with D3DRS_CLIPPING FALSE both are zero.
+    m_renderer->finish().applyTo(m_state.clipStatus.ClipUnion, m_state.clipStatus.ClipIntersection);
 }
 
 }  // namespace d3d8cpu::api

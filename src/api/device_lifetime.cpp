@@ -29,6 +29,7 @@ Device::Device(Direct3D8& direct3d, const D3DDEVICE_CREATION_PARAMETERS& creatio
 Device::~Device() {
     // Unbinding may free objects the application has already released; they
     // unregister themselves while the device is still whole.
+    m_renderer.reset();  // renders what is queued and stops the render thread
     m_recording.reset();
     m_stateBlocks.clear();
     m_state = DeviceState{};

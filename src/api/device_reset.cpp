@@ -33,6 +33,7 @@ bool Device::defaultPoolObjectsHeld() const {
 
 HRESULT Device::Reset(D3DPRESENT_PARAMETERS* pPresentationParameters) {
     auto guard = lock();
+    flushRendering();
     if (pPresentationParameters == nullptr) {
         m_notReset = true;
         return invalidCall("Reset: NULL presentation parameters");

@@ -201,6 +201,7 @@ HRESULT Device::SetClipStatus(const D3DCLIPSTATUS8* clip_status) {
     auto guard = lock();
     if (isPure()) return invalidCall("SetClipStatus: not available on a pure device");
     if (clip_status == nullptr) return invalidCall("SetClipStatus: NULL clip status");
+    flushRendering();  // the queued draws' codes go in before the new status
     m_state.clipStatus = *clip_status;
     return D3D_OK;
 }
@@ -209,6 +210,7 @@ HRESULT Device::GetClipStatus(D3DCLIPSTATUS8* pClipStatus) {
     auto guard = lock();
     if (isPure()) return invalidCall("GetClipStatus: not available on a pure device");
     if (pClipStatus == nullptr) return invalidCall("GetClipStatus: NULL clip status");
+    flushRendering();  // the codes of the draws still queued
     *pClipStatus = m_state.clipStatus;
     return D3D_OK;
 }

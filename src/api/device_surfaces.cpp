@@ -54,6 +54,7 @@ TexelBox blockBox(const format::FormatInfo& format, TexelBox box, uint32_t width
 // checked before the first is copied, so a refused call changes nothing.
 HRESULT Device::CopyRects(IDirect3DSurface8* src_surface, const RECT* src_rects, UINT rect_count, IDirect3DSurface8* dst_surface, const POINT* dst_points) {
     auto guard = lock();
+    flushRendering();  // either surface may be used by queued draws
     Surface* source = find<Surface>(src_surface);
     Surface* destination = find<Surface>(dst_surface);
     if (source == nullptr || destination == nullptr) return invalidCall("CopyRects: not a surface of this device");
@@ -110,6 +111,7 @@ HRESULT Device::CopyRects(IDirect3DSurface8* src_surface, const RECT* src_rects,
 // converted where the format layer can, instead of a raw memcpy.
 HRESULT Device::UpdateTexture(IDirect3DBaseTexture8* pSourceTexture, IDirect3DBaseTexture8* pDestinationTexture) {
     auto guard = lock();
+    flushRendering();  // queued draws may sample the destination
     BaseTexture* source = find<BaseTexture>(pSourceTexture);
     BaseTexture* destination = find<BaseTexture>(pDestinationTexture);
     if (source == nullptr || destination == nullptr) return invalidCall("UpdateTexture: not a texture of this device");

@@ -140,6 +140,7 @@ HRESULT Surface::GetDesc(D3DSURFACE_DESC* pDesc) {
 
 HRESULT Surface::LockRect(D3DLOCKED_RECT* locked_rect, const RECT* rect, DWORD flags) {
     auto guard = device().lock();
+    device().flushRendering();  // queued draws may render into or sample it
     if (locked_rect == nullptr) return invalidCall("IDirect3DSurface8::LockRect: NULL locked-rect pointer");
     const bool validated = m_kind != SurfaceKind::TextureLevel;
     if (!m_lockable) {

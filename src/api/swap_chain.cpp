@@ -91,6 +91,7 @@ bool SwapChain::backBufferReferenced() const {
 
 HRESULT SwapChain::present(const char* method, const RECT* src_rect, const RECT* dst_rect, HWND dst_window_override,
                            const D3DGAMMARAMP& gamma) {
+    m_device.flushRendering();  // the frame's queued draws
     for (const auto& surface : m_backBuffers)
         if (surface->isLocked()) return invalidCall("%s: a back buffer is locked", method);
     Surface& first = *m_backBuffers[0];
@@ -127,6 +128,7 @@ HRESULT SwapChain::present(const char* method, const RECT* src_rect, const RECT*
 }
 
 void SwapChain::readFrontBuffer(Surface& destination, present::Size desktop) const {
+    m_device.flushRendering();  // the destination may be used by queued draws
     const SurfaceStorage target = destination.storage();
     m_backend->readFrontBuffer(reinterpret_cast<uint32_t*>(target.bits()), desktop.width, desktop.height,
                                target.pitch / sizeof(uint32_t));

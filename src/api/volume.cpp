@@ -62,6 +62,7 @@ HRESULT Volume::GetDesc(D3DVOLUME_DESC* pDesc) {
 
 HRESULT Volume::LockBox(D3DLOCKED_BOX* locked_box, const D3DBOX* box, DWORD flags) {
     auto guard = device().lock();
+    device().flushRendering();  // queued draws may sample it
     if (locked_box == nullptr) return invalidCall("IDirect3DVolume8::LockBox: NULL locked-box pointer");
     if (!m_lockable) {
         zeroLockedBox(locked_box);
