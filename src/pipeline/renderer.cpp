@@ -1,9 +1,14 @@
 // One draw, as in the pipeline diagram: geometry, set-up, binning, then each
 // tile's primitives in submission order through rasterisation, pixel shading
-// and the output stage, the tiles shared out among the worker threads.
+// and the output stage, the tiles shared out among the worker threads. Big
+// draws are also set up and binned in parts, one per thread: a tile then
+// renders part 0's primitives in it, then part 1's, ..., which is submission
+// order again.
 #include "pipeline/renderer.h"
 
+#include <algorithm>
 #include <atomic>
+#include <optional>
 #include <span>
 
 #include "pipeline/output/output_stage.h"
@@ -20,6 +25,8 @@ namespace {
 // than such tiles take (the small_draws scene, whose 8x8 quads straddle tile
 // corners now and then).
 constexpr int64_t kInlinePixels = 2 * int64_t(raster::kTileSize) * raster::kTileSize;
+// Draws with at least this many primitives are set up and binned in parts.
+constexpr size_t kPartedSetupPrimitives = 1024;
 
 int64_t boundsArea(const raster::SetupBuffer& setup, int64_t limit) {
     int64_t area = 0;
@@ -41,36 +48,46 @@ void shadeAndOutput(void* context, PixelBatch& batch, SampleBatch& samples) {
     stages.output->process(batch, samples);
 }
 
+}  // namespace
+
 // What every thread rendering the draw's tiles reads; nothing in it changes
 // while the tiles render.
-struct TileWork {
-    const raster::SetupBuffer& setup;
-    const raster::DrawInterpolation& interpolation;
-    const raster::Bins& bins;
+struct Renderer::TileWork {
+    const Part* parts;
+    unsigned partCount;
     std::span<const uint32_t> tiles;
+    const raster::DrawInterpolation& interpolation;
     const DrawCall& draw;
     const VertexLayout& layout;
     PixelStages stages;
     std::atomic<size_t> next{0};
 
-    // Renders tiles until none is left; each thread has its own rasteriser
-    // (all the mutable state of a tile), so a tile is one thread's at a time.
+    // Renders tiles until none is left; each thread has its own rasterisers
+    // (all the mutable state of a tile, one per part), so a tile is one
+    // thread's at a time.
     void operator()(unsigned) {
-        raster::TileRasterizer rasterizer(setup, interpolation, draw.raster,
-                                          raster::BatchSink{&shadeAndOutput, &stages});
-        raster::fillBatchDefaults(layout, draw.raster.pointSprite, rasterizer.batch());
+        std::optional<raster::TileRasterizer> rasterizers[kMaxParts];
         for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < tiles.size();) {
             const uint32_t tile = tiles[i];
-            rasterizer.renderTile(bins.tileRect(tile), bins.primitives(tile));
+            const PixelRect rect = parts[0].bins.tileRect(tile);
+            for (unsigned p = 0; p < partCount; ++p) {
+                const auto primitives = parts[p].bins.primitives(tile);
+                if (primitives.empty()) continue;
+                if (!rasterizers[p]) {
+                    rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster,
+                                           raster::BatchSink{&shadeAndOutput, &stages});
+                    raster::fillBatchDefaults(layout, draw.raster.pointSprite, rasterizers[p]->batch());
+                }
+                rasterizers[p]->renderTile(rect, primitives);
+            }
         }
     }
 };
 
-}  // namespace
-
 Renderer::Renderer(const RendererOptions& options) : m_reference(options.reference) {
     const unsigned threads = options.reference ? 1 : options.threads;
     if (threads > 1) m_pool = std::make_unique<core::WorkerPool>(threads);
+    m_parts.resize(std::min(threads, kMaxParts));
 }
 
 DrawOutcome Renderer::draw(const DrawCall& draw) {
@@ -80,16 +97,43 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     processGeometry(draw, m_primitives, m_geometry);  // vertex and primitive stages
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
     const raster::DrawInterpolation interpolation = raster::makeInterpolation(m_primitives.layout, draw.raster);
-    m_setup.clear();
     const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;  // D3DRS_WRAPn
-    raster::setupPrimitives(m_primitives, draw.raster, interpolation, m_setup, wrap);
-    if (m_setup.primitives.empty()) return outcome;
-    m_bins.build(m_setup, target.color.width, target.color.height, draw.raster.samples);
+
+    // Set-up and binning, in parts for big draws (part p by participant p).
+    const size_t count = raster::primitiveCount(m_primitives);
+    const unsigned parts = m_pool && count >= kPartedSetupPrimitives ? unsigned(m_parts.size()) : 1;
+    auto setUp = [&](unsigned p) {
+        if (p >= parts) return;
+        Part& part = m_parts[p];
+        part.setup.clear();
+        raster::setupPrimitiveRange(m_primitives, count * p / parts, count * (p + 1) / parts, draw.raster,
+                                    interpolation, part.setup, wrap);
+        part.bins.build(part.setup, target.color.width, target.color.height, draw.raster.samples);
+    };
+    if (parts > 1) {
+        m_pool->run(setUp);
+    } else {
+        setUp(0);
+    }
+
+    // The tiles any part has primitives in, in row order.
+    std::span<const uint32_t> tiles = m_parts[0].bins.activeTiles();
+    if (parts > 1) {
+        m_tileMarks.assign(m_parts[0].bins.tileCount(), 0);
+        for (unsigned p = 0; p < parts; ++p)
+            for (uint32_t tile : m_parts[p].bins.activeTiles()) m_tileMarks[tile] = 1;
+        m_tiles.clear();
+        for (uint32_t tile = 0; tile < m_tileMarks.size(); ++tile)
+            if (m_tileMarks[tile]) m_tiles.push_back(tile);
+        tiles = m_tiles;
+    }
+    if (tiles.empty()) return outcome;
 
     const PixelShading shading(draw.pixel);  // kernels chosen once per draw, shared read-only
     const output::OutputStage output(target, m_reference);
-    TileWork work{m_setup, interpolation, m_bins, m_bins.activeTiles(), draw, m_primitives.layout, {&shading, &output}};
-    if (m_pool && m_bins.activeTiles().size() > 1 && boundsArea(m_setup, kInlinePixels) > kInlinePixels) {
+    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}};
+    const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
+    if (m_pool && !small) {
         m_pool->run(work);
     } else {
         work(0);

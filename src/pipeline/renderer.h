@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "core/worker_pool.h"
 #include "pipeline/draw_call.h"
@@ -41,13 +42,23 @@ public:
     DrawOutcome draw(const DrawCall& draw);
 
 private:
+    // A big draw's primitives are set up and binned in up to kMaxParts parts,
+    // each by one thread.
+    static constexpr unsigned kMaxParts = 8;
+    struct Part {
+        raster::SetupBuffer setup;
+        raster::Bins bins;
+    };
+    struct TileWork;
+
     const bool m_reference;
     std::unique_ptr<core::WorkerPool> m_pool;  // null with one thread
     // Per-draw working memory, kept from draw to draw.
     GeometryScratch m_geometry;
     ScreenPrimitives m_primitives;
-    raster::SetupBuffer m_setup;
-    raster::Bins m_bins;
+    std::vector<Part> m_parts;           // min(threads, kMaxParts)
+    std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
+    std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
 };
 
 }  // namespace d3d8cpu::pipeline

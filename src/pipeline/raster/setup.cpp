@@ -74,17 +74,30 @@ void WrappedRows::apply(const PixelState* wrap, const VertexLayout& layout, cons
     wrapCoordinates(*wrap, layout, copies, count);
 }
 
+size_t primitiveCount(const ScreenPrimitives& primitives) {
+    return primitives.triangles.size() / 3 + primitives.lines.size() / 2 + primitives.points.size();
+}
+
+void setupPrimitiveRange(const ScreenPrimitives& primitives, size_t first, size_t last, const RasterState& state,
+                         const DrawInterpolation& interpolation, SetupBuffer& out, const PixelState* coordinateWrap) {
+    const size_t triangles = primitives.triangles.size() / 3, lines = primitives.lines.size() / 2;
+    out.primitives.reserve(out.primitives.size() + (last - first));
+    size_t i = first;
+    for (; i < last && i < triangles; ++i) {
+        setupTriangle(primitives, &primitives.triangles[3 * i], state, interpolation.polygons, out, coordinateWrap);
+    }
+    for (; i < last && i < triangles + lines; ++i) {
+        setupLine(primitives, &primitives.lines[2 * (i - triangles)], state, interpolation.polygons, out,
+                  coordinateWrap);
+    }
+    for (; i < last; ++i) {
+        setupPoint(primitives, primitives.points[i - triangles - lines], state, interpolation.points, out);
+    }
+}
+
 void setupPrimitives(const ScreenPrimitives& primitives, const RasterState& state,
                      const DrawInterpolation& interpolation, SetupBuffer& out, const PixelState* coordinateWrap) {
-    out.primitives.reserve(out.primitives.size() + primitives.triangles.size() / 3 + primitives.lines.size() / 2 +
-                           primitives.points.size());
-    for (size_t i = 0; i + 2 < primitives.triangles.size(); i += 3) {
-        setupTriangle(primitives, &primitives.triangles[i], state, interpolation.polygons, out, coordinateWrap);
-    }
-    for (size_t i = 0; i + 1 < primitives.lines.size(); i += 2) {
-        setupLine(primitives, &primitives.lines[i], state, interpolation.polygons, out, coordinateWrap);
-    }
-    for (const uint32_t index : primitives.points) setupPoint(primitives, index, state, interpolation.points, out);
+    setupPrimitiveRange(primitives, 0, primitiveCount(primitives), state, interpolation, out, coordinateWrap);
 }
 
 }  // namespace d3d8cpu::pipeline::raster

@@ -19,6 +19,13 @@ void setupPrimitives(const ScreenPrimitives& primitives, const RasterState& stat
                      const DrawInterpolation& interpolation, SetupBuffer& out,
                      const PixelState* coordinateWrap = nullptr);
 
+// The same for primitives [first, last) of that order (of primitiveCount()),
+// so that threads can set up parts of a draw into buffers of their own.
+size_t primitiveCount(const ScreenPrimitives& primitives);
+void setupPrimitiveRange(const ScreenPrimitives& primitives, size_t first, size_t last, const RasterState& state,
+                         const DrawInterpolation& interpolation, SetupBuffer& out,
+                         const PixelState* coordinateWrap = nullptr);
+
 // The parts, for the tests and for the set-up functions of each kind.
 void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, const RasterState& state,
                    const InterpolationLayout& layout, SetupBuffer& out, const PixelState* coordinateWrap = nullptr);
