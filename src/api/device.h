@@ -308,8 +308,11 @@ private:
     std::shared_ptr<pipeline::DrawQueue> m_renderer;
     // Sampled views of the bound textures, reused from draw to draw.
     std::unique_ptr<SampledTextureCache> m_sampledTextures;
-    // The UP draws' copies of the user arrays, reused while no draw holds them.
-    mutable std::shared_ptr<std::vector<uint8_t>> m_userVertexCopy, m_userIndexCopy;
+    // The UP draws' copies of the user arrays, taken round the ring and reused
+    // once no queued draw holds them (the ring is longer than the draw queue).
+    std::shared_ptr<std::vector<uint8_t>>& nextUserCopy() const;
+    mutable std::array<std::shared_ptr<std::vector<uint8_t>>, 1280> m_userCopies;
+    mutable size_t m_nextUserCopy = 0;
     std::unique_ptr<Surface> m_autoDepthStencil;
     std::vector<std::unique_ptr<Surface>> m_orphans;
     bool m_notReset = false;

@@ -101,10 +101,13 @@ size_t vertexExtent(const VertexInputLayout& layout, unsigned stream) {
     return extent;
 }
 
-// `bytes` of user memory copied into `buffer`, which is reused while no
-// frozen draw holds it (no allocation per draw in the steady state).
+// `bytes` of user memory copied into `buffer`, which is reused once no
+// queued draw holds it any more (no allocation per draw in the steady state);
+// a big buffer is not kept for small copies.
 const uint8_t* copyUserBytes(const uint8_t* data, size_t bytes, std::shared_ptr<std::vector<uint8_t>>& buffer) {
-    if (!buffer || buffer.use_count() != 1) buffer = std::make_shared<std::vector<uint8_t>>();
+    constexpr size_t kKeptBytes = 256 * 1024;
+    if (!buffer || buffer.use_count() != 1 || (buffer->capacity() > kKeptBytes && bytes < buffer->capacity() / 4))
+        buffer = std::make_shared<std::vector<uint8_t>>();
     buffer->assign(data, data + bytes);
     return buffer->data();
 }
@@ -123,6 +126,16 @@ StreamInput copyUserVertices(const uint8_t* data, UINT stride, UINT count, size_
     s.keepAlive = buffer;
     return s;
 }
+
+}  // namespace
+
+std::shared_ptr<std::vector<uint8_t>>& Device::nextUserCopy() const {
+    std::shared_ptr<std::vector<uint8_t>>& buffer = m_userCopies[m_nextUserCopy];
+    m_nextUserCopy = (m_nextUserCopy + 1) % m_userCopies.size();
+    return buffer;
+}
+
+namespace {
 
 }  // namespace
 
@@ -155,11 +168,12 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
             // test_drawindexedprimitiveup): copy MinVertexIndex .. + NumVertices
             // and shift the indices back by MinVertexIndex.
             in.streams[0] = copyUserVertices(bytes + size_t(request.firstVertex) * request.userStride, request.userStride,
-                                             request.vertexCount, extent, m_userVertexCopy);
+                                             request.vertexCount, extent, nextUserCopy());
             in.baseVertexIndex = -int64_t(request.firstVertex);
         } else {
-            in.streams[0] = copyUserVertices(bytes, request.userStride, request.vertexCount, extent, m_userVertexCopy);
+            in.streams[0] = copyUserVertices(bytes, request.userStride, request.vertexCount, extent, nextUserCopy());
         }
+        in.copiedBytes += in.streams[0].size;
     } else {
         for (unsigned s = 0; s < kMaxStreams; ++s) {
             const StreamBinding& b = st.streams[s];
@@ -191,9 +205,11 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
         if (request.userIndices) {
             ii.indexSize = request.userIndexFormat == D3DFMT_INDEX32 ? 4 : 2;
             const auto* bytes = static_cast<const uint8_t*>(request.userIndices);
-            ii.data = copyUserBytes(bytes, indices * ii.indexSize, m_userIndexCopy);
+            std::shared_ptr<std::vector<uint8_t>>& copy = nextUserCopy();
+            ii.data = copyUserBytes(bytes, indices * ii.indexSize, copy);
             ii.count = indices;
-            ii.keepAlive = m_userIndexCopy;
+            ii.keepAlive = copy;
+            in.copiedBytes += indices * ii.indexSize;
         } else if (st.indices) {
             const IndexBuffer& ib = *st.indices.get();
             ii.indexSize = uint8_t(ib.indexSize());

@@ -109,5 +109,26 @@ TEST(DeferredDraws, MoreDrawsThanTheQueueHoldsKeepTheirOrder) {
     EXPECT_EQ(support::renderTargetPixel(device.get(), 9, 9) & 0xffffff, 0x656501u);  // 1 + 100 in red and green
 }
 
+TEST(DeferredDraws, BigUserArraysBeyondTheQueueByteBudget) {
+    D3D8CPU_DEVICE(device);
+    prepare(device.get());
+    ASSERT_EQ(device->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE), D3D_OK);
+    ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+    // 200 draws of a 20,000-vertex list (400 KB each, 80 MB in all, beyond
+    // DrawQueue::kByteBudget): one real triangle adding 1 to blue, the rest
+    // degenerate.
+    std::vector<TlVertex> list(19998, TlVertex{0, 0, 0.5f, 1, 0xff000001});
+    list[0] = {8, 8, 0.5f, 1, 0xff000001};
+    list[1] = {40, 8, 0.5f, 1, 0xff000001};
+    list[2] = {8, 40, 0.5f, 1, 0xff000001};
+    for (int i = 0; i < 200; ++i) {
+        ASSERT_EQ(device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, UINT(list.size() / 3), list.data(), sizeof(TlVertex)),
+                  D3D_OK);
+    }
+    EXPECT_EQ(support::renderTargetPixel(device.get(), 10, 10) & 0xffffff, 200u);
+}
+
 }  // namespace
 }  // namespace d3d8cpu::test

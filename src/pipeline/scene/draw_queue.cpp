@@ -50,21 +50,42 @@ void DrawQueue::submit(DrawCall&& draw) {
         return;
     }
     const bool big = draw.input.primitiveCount >= kBigDrawPrimitives;
+    const size_t bytes = draw.input.copiedBytes;
     size_t slot;
     {
         std::unique_lock lock(m_mutex);
-        if (m_count == kCapacity) {
-            m_apiWaiting = true;
-            wakeRenderThread();
-            m_space.wait(lock, [this] { return m_count <= kCapacity / 2; });
-            m_apiWaiting = false;
-        }
+        // A full ring lets the API thread go on once it is half empty.
+        if (m_count == kCapacity || !roomFor(kCapacity, bytes)) waitForRoom(lock, kCapacity / 2, bytes);
         slot = (m_head + m_count) % kCapacity;
     }
     m_slots[slot] = std::move(draw);
     std::lock_guard lock(m_mutex);
     ++m_count;
+    m_bytes += bytes;
     if (big || m_count >= kWakeBatch) wakeRenderThread();
+}
+
+ClipStatusChange DrawQueue::finish() {
+    std::unique_lock lock(m_mutex);
+    if (m_count != 0) waitForRoom(lock, 0, 0);
+    const ClipStatusChange change = m_clip;
+    m_clip = ClipStatusChange{};
+    return change;
+}
+
+// With m_mutex held: at most `count` draws queued, and `bytes` more fit in
+// the budget (always true of an empty queue).
+bool DrawQueue::roomFor(size_t count, size_t bytes) const {
+    return m_count <= count && (m_count == 0 || m_bytes + bytes <= kByteBudget);
+}
+
+void DrawQueue::waitForRoom(std::unique_lock<std::mutex>& lock, size_t count, size_t bytes) {
+    m_apiWaiting = true;
+    m_waitCount = count;
+    m_waitBytes = bytes;
+    wakeRenderThread();
+    m_space.wait(lock, [&] { return roomFor(count, bytes); });
+    m_apiWaiting = false;
 }
 
 // With m_mutex held.
@@ -72,19 +93,6 @@ void DrawQueue::wakeRenderThread() {
     if (!m_renderSleeping || m_wake) return;
     m_wake = true;
     m_work.notify_one();
-}
-
-ClipStatusChange DrawQueue::finish() {
-    std::unique_lock lock(m_mutex);
-    if (m_count != 0) {
-        m_apiWaiting = true;
-        wakeRenderThread();
-        m_space.wait(lock, [this] { return m_count == 0; });
-        m_apiWaiting = false;
-    }
-    const ClipStatusChange change = m_clip;
-    m_clip = ClipStatusChange{};
-    return change;
 }
 
 void DrawQueue::renderLoop() {
@@ -99,6 +107,7 @@ void DrawQueue::renderLoop() {
             continue;
         }
         DrawCall& draw = m_slots[m_head];
+        const size_t bytes = draw.input.copiedBytes;
         lock.unlock();
         const DrawOutcome outcome = m_renderer.draw(draw);
         {
@@ -110,7 +119,8 @@ void DrawQueue::renderLoop() {
         m_clip.add(outcome);
         m_head = (m_head + 1) % kCapacity;
         --m_count;
-        if (m_apiWaiting && (m_count == 0 || m_count == kCapacity / 2)) m_space.notify_one();
+        m_bytes -= bytes;
+        if (m_apiWaiting && roomFor(m_waitCount, m_waitBytes)) m_space.notify_one();
     }
 }
 

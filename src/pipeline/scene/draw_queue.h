@@ -34,6 +34,9 @@ public:
     // Draws waiting at most (the budget of the scene: the API thread waits
     // for room beyond it, so memory stays bounded whatever the frame holds).
     static constexpr size_t kCapacity = 512;
+    // ... and at most this many bytes of copied application data (UP draws)
+    // unless the queue is empty.
+    static constexpr size_t kByteBudget = size_t(64) << 20;
     // Wake-ups cost microseconds, as much as a small draw: the render thread is
     // woken once this many draws wait (or a big draw, or a flush), and a full
     // queue lets the API thread go on once it is half empty.
@@ -57,6 +60,8 @@ public:
 private:
     void renderLoop();
     void wakeRenderThread();
+    bool roomFor(size_t count, size_t bytes) const;
+    void waitForRoom(std::unique_lock<std::mutex>& lock, size_t count, size_t bytes);
 
     Renderer m_renderer;  // used by the render thread only once it runs
     const bool m_deferred;
@@ -69,7 +74,10 @@ private:
     size_t m_count = 0;               // queued draws, the one rendering included
     bool m_renderSleeping = false;    // the render thread waits on m_work
     bool m_wake = false;              // asks the sleeping render thread to start
-    bool m_apiWaiting = false;        // the API thread waits on m_space
+    bool m_apiWaiting = false;        // the API thread waits on m_space for roomFor()
+    size_t m_waitCount = 0;           // ... until at most this many draws are queued
+    size_t m_waitBytes = 0;           // ... and this many more bytes fit
+    size_t m_bytes = 0;               // copied bytes the queued draws hold
     bool m_stop = false;
     ClipStatusChange m_clip;
     std::thread m_thread;

@@ -109,6 +109,9 @@ struct GeometryInput {
     uint32_t vertexCount = 0;
     IndexInput indices;
     int64_t baseVertexIndex = 0;
+    // Bytes of application memory the draw holds copies of (the UP draws'
+    // arrays): what a queued draw costs beyond its fixed size.
+    size_t copiedBytes = 0;
 };
 
 // ---- vertex processing -----------------------------------------------------
