@@ -48,7 +48,7 @@ unsigned toleranceOf(const std::string& scene) {
     return 0;
 }
 
-// One frame as d3d8-bench draws it, read back before Present. Empty with
+// The second frame as d3d8-bench draws it, read back before Present. Empty with
 // `skipped` set when the scene cannot run on this renderer yet.
 d3d8cpu::png::Image renderScene(const std::string& name, D3DDEVTYPE type, std::string& skipped) {
     DeviceOptions options;
@@ -68,10 +68,14 @@ d3d8cpu::png::Image renderScene(const std::string& name, D3DDEVTYPE type, std::s
     }
     skipped = scene->create(device.get(), kWidth, kHeight);
     if (!skipped.empty()) return {};
-    EXPECT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0x00202040, 1.0f, 0), D3D_OK);
-    EXPECT_EQ(device->BeginScene(), D3D_OK);
-    EXPECT_TRUE(scene->draw(device.get()));
-    EXPECT_EQ(device->EndScene(), D3D_OK);
+    // Two frames: the second one runs on what the first left cached
+    // (texture views, frozen state), as every benchmark frame does.
+    for (int frame = 0; frame < 2; ++frame) {
+        EXPECT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0x00202040, 1.0f, 0), D3D_OK);
+        EXPECT_EQ(device->BeginScene(), D3D_OK);
+        EXPECT_TRUE(scene->draw(device.get()));
+        EXPECT_EQ(device->EndScene(), D3D_OK);
+    }
     skipped = scene->verify(device.get());
     if (!skipped.empty()) return {};
     d3d8cpu::png::Image image = d3d8cpu::support::renderTargetImage(device.get());
