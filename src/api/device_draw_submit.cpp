@@ -11,17 +11,18 @@
 namespace d3d8cpu::api {
 
 HRESULT Device::submitDraw(const DrawRequest& request) {
-    pipeline::DrawCall draw;
-    if (!freezeOutput(draw)) return D3D_OK;  // nothing the draw could change
-    freezeGeometry(request, draw);
-    freezePixel(draw);
     if (!m_renderer) {
         m_renderer = std::make_shared<pipeline::DrawQueue>(
             pipeline::RendererOptions{m_creation.DeviceType == D3DDEVTYPE_REF, m_threads});
     }
+    // Frozen in place, into the queue's next slot.
+    pipeline::DrawCall& draw = m_renderer->acquire();
+    if (!freezeOutput(draw)) return D3D_OK;  // nothing the draw could change
+    freezeGeometry(request, draw);
+    freezePixel(draw);
     const pipeline::PixelRect r = draw.raster.scissor;
     const bool depthStencil = bool(draw.output.depthStencil);
-    m_renderer->submit(std::move(draw));
+    m_renderer->commit();
     // Texture levels rendered into tell their texture (caches, dirty state);
     // what a queued draw will write counts as changed from now on.
     const TexelBox box{uint32_t(r.left), uint32_t(r.top), 0, uint32_t(r.right), uint32_t(r.bottom), 1};

@@ -1,7 +1,5 @@
-// The render thread and the hand-over of frozen draws (draw_queue.h). A slot
-// is the API thread's until it is counted in, then the render thread's until
-// it is rendered, released and counted out, so the mutex is held only for
-// the counts.
+// The render thread and the hand-over of frozen draws (draw_queue.h): two
+// counters for the ring, a mutex and condition variables only for sleeping.
 #include "pipeline/scene/draw_queue.h"
 
 namespace d3d8cpu::pipeline {
@@ -29,9 +27,8 @@ void ClipStatusChange::applyTo(uint32_t& clipUnion, uint32_t& clipIntersection) 
 
 DrawQueue::DrawQueue(const RendererOptions& options)
     : m_renderer(options), m_deferred(!options.reference && options.threads > 1) {
-    if (!m_deferred) return;
-    m_slots.resize(kCapacity);
-    m_thread = std::thread([this] { renderLoop(); });
+    m_slots.resize(m_deferred ? kCapacity : 1);
+    if (m_deferred) m_thread = std::thread([this] { renderLoop(); });
 }
 
 DrawQueue::~DrawQueue() {
@@ -44,83 +41,112 @@ DrawQueue::~DrawQueue() {
     m_thread.join();
 }
 
-void DrawQueue::submit(DrawCall&& draw) {
+DrawCall& DrawQueue::acquire() {
+    DrawCall* draw = &m_slots[0];
+    if (m_deferred) {
+        // A full ring (or budget) lets the API thread go on once it is half empty.
+        if (!roomFor(kCapacity - 1, 0)) waitForRoom(kCapacity / 2, 0);
+        draw = &m_slots[m_submitted.load(std::memory_order_relaxed) % kCapacity];  // only this thread writes it
+    }
+    draw->output = OutputState{};
+    draw->raster = RasterState{};
+    draw->pixel = PixelState{};
+    return *draw;
+}
+
+void DrawQueue::commit() {
     if (!m_deferred) {
-        m_clip.add(m_renderer.draw(draw));
+        m_clip.add(m_renderer.draw(m_slots[0]));
+        release(m_slots[0]);
         return;
     }
+    const uint64_t index = m_submitted.load(std::memory_order_relaxed);
+    const DrawCall& draw = m_slots[index % kCapacity];
     const bool big = draw.input.primitiveCount >= kBigDrawPrimitives;
-    const size_t bytes = draw.input.copiedBytes;
-    size_t slot;
-    {
-        std::unique_lock lock(m_mutex);
-        // A full ring lets the API thread go on once it is half empty.
-        if (m_count == kCapacity || !roomFor(kCapacity, bytes)) waitForRoom(lock, kCapacity / 2, bytes);
-        slot = (m_head + m_count) % kCapacity;
+    m_bytes.fetch_add(draw.input.copiedBytes);
+    if (big) m_urgent.store(true);
+    m_submitted.store(index + 1);
+    if (m_renderSleeping.load() && (big || index + 1 - m_rendered.load() >= kWakeBatch)) wakeRenderThread();
+}
+
+// Lets go of what a rendered draw held (buffers, textures, targets, user
+// data) now, not when its slot is frozen into again.
+void DrawQueue::release(DrawCall& draw) {
+    for (StreamInput& stream : draw.input.streams) stream.keepAlive.reset();
+    draw.input.indices.keepAlive.reset();
+    for (TextureStage& stage : draw.pixel.stages) {
+        stage.texture.reset();
+        stage.palette.reset();
     }
-    m_slots[slot] = std::move(draw);
-    std::lock_guard lock(m_mutex);
-    ++m_count;
-    m_bytes += bytes;
-    if (big || m_count >= kWakeBatch) wakeRenderThread();
+    draw.output.color.memory.reset();
+    draw.output.depthStencil.memory.reset();
 }
 
 ClipStatusChange DrawQueue::finish() {
-    std::unique_lock lock(m_mutex);
-    if (m_count != 0) waitForRoom(lock, 0, 0);
+    if (m_deferred && !roomFor(0, 0)) waitForRoom(0, 0);
+    // Every draw is rendered: the render thread does not touch m_clip again
+    // before the next commit.
     const ClipStatusChange change = m_clip;
     m_clip = ClipStatusChange{};
     return change;
 }
 
-// With m_mutex held: at most `count` draws queued, and `bytes` more fit in
-// the budget (always true of an empty queue).
-bool DrawQueue::roomFor(size_t count, size_t bytes) const {
-    return m_count <= count && (m_count == 0 || m_bytes + bytes <= kByteBudget);
+// At most `pending` draws queued, and `bytes` more fit in the budget (always
+// true of an empty queue).
+bool DrawQueue::roomFor(uint64_t pending, size_t bytes) const {
+    const uint64_t queued = m_submitted.load() - m_rendered.load();
+    return queued <= pending && (queued == 0 || m_bytes.load() + bytes <= kByteBudget);
 }
 
-void DrawQueue::waitForRoom(std::unique_lock<std::mutex>& lock, size_t count, size_t bytes) {
-    m_apiWaiting = true;
-    m_waitCount = count;
-    m_waitBytes = bytes;
-    wakeRenderThread();
-    m_space.wait(lock, [&] { return roomFor(count, bytes); });
-    m_apiWaiting = false;
+void DrawQueue::waitForRoom(uint64_t pending, size_t bytes) {
+    std::unique_lock lock(m_mutex);
+    m_waitPending.store(pending);
+    m_waitBytes.store(bytes);
+    m_apiWaiting.store(true);
+    if (m_renderSleeping.load()) {
+        m_wake = true;
+        m_work.notify_one();
+    }
+    m_space.wait(lock, [&] { return roomFor(pending, bytes); });
+    m_apiWaiting.store(false);
 }
 
-// With m_mutex held.
 void DrawQueue::wakeRenderThread() {
-    if (!m_renderSleeping || m_wake) return;
-    m_wake = true;
+    {
+        std::lock_guard lock(m_mutex);
+        m_wake = true;
+    }
     m_work.notify_one();
 }
 
 void DrawQueue::renderLoop() {
-    std::unique_lock lock(m_mutex);
     for (;;) {
-        if (m_count == 0) {
-            if (m_stop) return;  // everything is rendered
-            m_renderSleeping = true;
-            m_work.wait(lock, [this] { return m_stop || m_wake; });
-            m_renderSleeping = false;
+        const uint64_t index = m_rendered.load(std::memory_order_relaxed);  // only this thread writes it
+        if (m_submitted.load() == index) {
+            // Sequentially consistent flag and counters: either the API thread
+            // sees the render thread asleep and wakes it, or the predicate sees
+            // what it queued.
+            std::unique_lock lock(m_mutex);
+            m_renderSleeping.store(true);
+            m_work.wait(lock, [&] {
+                return m_stop || m_wake || m_urgent.load() || m_submitted.load() - index >= kWakeBatch;
+            });
+            m_renderSleeping.store(false);
             m_wake = false;
+            m_urgent.store(false);
+            if (m_stop && m_submitted.load() == index) return;  // everything is rendered
             continue;
         }
-        DrawCall& draw = m_slots[m_head];
+        DrawCall& draw = m_slots[index % kCapacity];
         const size_t bytes = draw.input.copiedBytes;
-        lock.unlock();
-        const DrawOutcome outcome = m_renderer.draw(draw);
-        {
-            // Lets go of what the draw held (buffers, textures, targets, user
-            // data) now, not when the slot is reused.
-            DrawCall done = std::move(draw);
+        m_clip.add(m_renderer.draw(draw));
+        release(draw);
+        m_bytes.fetch_sub(bytes);
+        m_rendered.store(index + 1);
+        if (m_apiWaiting.load() && roomFor(m_waitPending.load(), m_waitBytes.load())) {
+            std::lock_guard lock(m_mutex);  // the API thread is in wait() or sees the room itself
+            m_space.notify_one();
         }
-        lock.lock();
-        m_clip.add(outcome);
-        m_head = (m_head + 1) % kCapacity;
-        --m_count;
-        m_bytes -= bytes;
-        if (m_apiWaiting && roomFor(m_waitCount, m_waitBytes)) m_space.notify_one();
     }
 }
 

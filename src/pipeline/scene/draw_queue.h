@@ -5,6 +5,7 @@
 // once on the caller.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -37,10 +38,10 @@ public:
     // ... and at most this many bytes of copied application data (UP draws)
     // unless the queue is empty.
     static constexpr size_t kByteBudget = size_t(64) << 20;
-    // Wake-ups cost microseconds, as much as a small draw: the render thread is
-    // woken once this many draws wait (or a big draw, or a flush), and a full
-    // queue lets the API thread go on once it is half empty.
-    static constexpr size_t kWakeBatch = 32;
+    // Wake-ups cost microseconds, as much as a small draw: a sleeping render
+    // thread is woken once this many draws wait (or a big draw, or a flush),
+    // and a full queue lets the API thread go on once it is half empty.
+    static constexpr uint64_t kWakeBatch = 32;
     static constexpr uint32_t kBigDrawPrimitives = 64;
 
     explicit DrawQueue(const RendererOptions& options);
@@ -51,35 +52,49 @@ public:
 
     bool deferred() const { return m_deferred; }
 
-    // Queues (or, immediate, renders) the draw; `draw` is left moved from.
-    void submit(DrawCall&& draw);
+    // The slot to freeze the next draw into (waits for room): its output,
+    // raster and pixel parts are reset to their defaults, the rest holds
+    // whatever an earlier draw left (the freeze code resets it). Freezing in
+    // place writes the draw once, on the API thread, and the render thread
+    // reads it where it is.
+    DrawCall& acquire();
+    // Queues (or, immediate, renders) the draw frozen into acquire()'s slot.
+    // Without commit() the slot is simply given out again.
+    void commit();
     // Waits until every submitted draw is rendered and returns their effect
     // on the clip status since the last finish().
     ClipStatusChange finish();
 
 private:
     void renderLoop();
+    void release(DrawCall& draw);
     void wakeRenderThread();
-    bool roomFor(size_t count, size_t bytes) const;
-    void waitForRoom(std::unique_lock<std::mutex>& lock, size_t count, size_t bytes);
+    bool roomFor(uint64_t pending, size_t bytes) const;
+    void waitForRoom(uint64_t pending, size_t bytes);
 
     Renderer m_renderer;  // used by the render thread only once it runs
     const bool m_deferred;
 
+    // A single-producer single-consumer ring: slot i % kCapacity belongs to
+    // the API thread until m_submitted passes i, then to the render thread
+    // until m_rendered passes i. The counters are the hand-over (no lock per
+    // draw); the mutex and condition variables only put a side to sleep.
+    std::vector<DrawCall> m_slots;  // kCapacity slots (one when immediate)
+    std::atomic<uint64_t> m_submitted{0};
+    std::atomic<uint64_t> m_rendered{0};
+    std::atomic<size_t> m_bytes{0};        // copied bytes the queued draws hold
+    std::atomic<bool> m_renderSleeping{false};
+    std::atomic<bool> m_urgent{false};     // a big draw is queued
+    std::atomic<bool> m_apiWaiting{false};
+    std::atomic<uint64_t> m_waitPending{0};  // the API thread waits for at most this many queued draws
+    std::atomic<size_t> m_waitBytes{0};      // ... and this many more bytes to fit
+    ClipStatusChange m_clip;  // the render thread's until finish() has seen every draw rendered
+
     std::mutex m_mutex;
-    std::condition_variable m_work;   // a draw was queued, or stop
-    std::condition_variable m_space;  // a slot became free / the queue emptied
-    std::vector<DrawCall> m_slots;    // a ring of kCapacity draws
-    size_t m_head = 0;                // the next draw to render
-    size_t m_count = 0;               // queued draws, the one rendering included
-    bool m_renderSleeping = false;    // the render thread waits on m_work
-    bool m_wake = false;              // asks the sleeping render thread to start
-    bool m_apiWaiting = false;        // the API thread waits on m_space for roomFor()
-    size_t m_waitCount = 0;           // ... until at most this many draws are queued
-    size_t m_waitBytes = 0;           // ... and this many more bytes fit
-    size_t m_bytes = 0;               // copied bytes the queued draws hold
-    bool m_stop = false;
-    ClipStatusChange m_clip;
+    std::condition_variable m_work;   // wakes the render thread
+    std::condition_variable m_space;  // wakes the API thread
+    bool m_wake = false;              // under m_mutex
+    bool m_stop = false;              // under m_mutex
     std::thread m_thread;
 };
 
