@@ -16,6 +16,10 @@ namespace d3d8cpu::pipeline {
 
 namespace {
 
+// Referenced ranges of at least this many vertices are processed in parts
+// when a pool is given.
+constexpr uint32_t kPartedVertices = 4096;
+
 // One past the last vertex every present element can be read for.
 uint64_t readableVertexEnd(const GeometryInput& input) {
     uint64_t end = std::numeric_limits<uint64_t>::max();
@@ -82,7 +86,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out) {
     processGeometry(draw, out, scratch);
 }
 
-void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch) {
+void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch, core::WorkerPool* pool) {
     out.clear();
     const GeometryInput& input = draw.input;
     const uint64_t needed = verticesForPrimitives(input.primitiveType, input.primitiveCount);
@@ -127,7 +131,26 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     ClipSpaceVertices& vertices = scratch.vertices;
     vertices.resize(uint32_t(first), count, setup.components);
     vertices.screenSpace = setup.preTransformed;
-    runTnl(setup, vertices);
+    // Big ranges in parts: vertex processing then projection, part p by
+    // participant p (parts start on kTnlRangeAlignment vertices).
+    const unsigned parts = pool && count >= kPartedVertices ? pool->participants() : 1;
+    const ViewportTransform viewport(draw.primitive.viewport);
+    const unsigned floatsPerVertex = setup.layout.floatsPerVertex;
+    if (parts > 1) out.vertices.resize(size_t(count) * floatsPerVertex);
+    auto transform = [&](unsigned p) {
+        auto boundary = [&](unsigned q) {
+            return q == parts ? count : uint32_t(uint64_t(count) * q / parts) & ~(kTnlRangeAlignment - 1);
+        };
+        const uint32_t begin = boundary(p), end = boundary(p + 1);
+        if (begin >= end) return;
+        runTnl(setup, vertices, begin, end);
+        projectVertexRange(vertices, viewport, floatsPerVertex, out.vertices.data(), begin, end);
+    };
+    if (parts > 1) {
+        pool->run(transform);
+    } else {
+        runTnl(setup, vertices);
+    }
 
     if (!setup.preTransformed && draw.primitive.clipping) {
         uint32_t unionCodes = 0, intersection = clip::kFrustum | clip::kUserPlanes;
@@ -143,7 +166,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     }
 
     out.layout = setup.layout;
-    projectVertices(vertices, ViewportTransform(draw.primitive.viewport), setup.layout.floatsPerVertex, out.vertices);
+    if (parts == 1) projectVertices(vertices, viewport, floatsPerVertex, out.vertices);
 
     AssemblyInput assembly;
     assembly.type = input.primitiveType;

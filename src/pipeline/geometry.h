@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/worker_pool.h"
 #include "pipeline/draw_call.h"
 #include "pipeline/screen_primitives.h"
 #include "pipeline/vertex/clip_space_vertices.h"
@@ -21,7 +22,10 @@ struct GeometryScratch {
 // Fetches the referenced vertex range once, transforms and lights it, then
 // assembles, clips, culls and projects the primitives into `out` (cleared
 // first). Never reads outside the draw's streams and indices.
-void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch);
+// With `pool`, big draws have their vertices transformed and projected in
+// parts, one per participant (the same bits: each vertex is processed alone).
+void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch,
+                     core::WorkerPool* pool = nullptr);
 void processGeometry(const DrawCall& draw, ScreenPrimitives& out);
 
 // The vertex stage alone, for ProcessVertices: vertices first .. first+count

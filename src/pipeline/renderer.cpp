@@ -94,7 +94,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};
 
-    processGeometry(draw, m_primitives, m_geometry);  // vertex and primitive stages
+    processGeometry(draw, m_primitives, m_geometry, m_pool.get());  // vertex and primitive stages
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
     const raster::DrawInterpolation interpolation = raster::makeInterpolation(m_primitives.layout, draw.raster);
     const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;  // D3DRS_WRAPn

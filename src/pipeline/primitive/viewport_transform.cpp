@@ -10,13 +10,17 @@ void projectVertices(const ClipSpaceVertices& vertices, const ViewportTransform&
                      std::vector<float>& rows) {
     const size_t start = rows.size();
     rows.resize(start + size_t(vertices.count) * floatsPerVertex);
-    float* out = rows.data() + start;
+    projectVertexRange(vertices, viewport, floatsPerVertex, rows.data() + start, 0, vertices.count);
+}
+
+void projectVertexRange(const ClipSpaceVertices& vertices, const ViewportTransform& viewport,
+                        unsigned floatsPerVertex, float* out, uint32_t begin, uint32_t end) {
     const float* x = vertices.component(0);
     const float* y = vertices.component(1);
     const float* z = vertices.component(2);
     const float* w = vertices.component(3);
     if (vertices.screenSpace) {
-        for (uint32_t i = 0; i < vertices.count; ++i) {
+        for (uint32_t i = begin; i < end; ++i) {
             float* row = out + size_t(i) * floatsPerVertex;
             row[0] = x[i];
             row[1] = y[i];
@@ -24,14 +28,14 @@ void projectVertices(const ClipSpaceVertices& vertices, const ViewportTransform&
             row[3] = w[i];
         }
     } else {
-        for (uint32_t i = 0; i < vertices.count; ++i) {
+        for (uint32_t i = begin; i < end; ++i) {
             const float clip[4] = {x[i], y[i], z[i], w[i]};
             viewport.apply(clip, out + size_t(i) * floatsPerVertex);
         }
     }
     for (unsigned c = 4; c < floatsPerVertex; ++c) {
         const float* src = vertices.component(c);
-        for (uint32_t i = 0; i < vertices.count; ++i) out[size_t(i) * floatsPerVertex + c] = src[i];
+        for (uint32_t i = begin; i < end; ++i) out[size_t(i) * floatsPerVertex + c] = src[i];
     }
 }
 

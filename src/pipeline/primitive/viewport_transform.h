@@ -39,5 +39,9 @@ struct ViewportTransform {
 // (pre-transformed vertices as they are), attributes copied.
 void projectVertices(const ClipSpaceVertices& vertices, const ViewportTransform& viewport, unsigned floatsPerVertex,
                      std::vector<float>& rows);
+// The same for vertices [begin, end) into rows[i * floatsPerVertex ...] of
+// `rows`, which has room for all of them (threads project parts of a draw).
+void projectVertexRange(const ClipSpaceVertices& vertices, const ViewportTransform& viewport,
+                        unsigned floatsPerVertex, float* rows, uint32_t begin, uint32_t end);
 
 }  // namespace d3d8cpu::pipeline

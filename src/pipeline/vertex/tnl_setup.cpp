@@ -248,11 +248,18 @@ bool cpuHasAvx2() {
     return avx2;
 }
 
-void runTnl(const TnlSetup& setup, ClipSpaceVertices& out) {
+void runTnl(const TnlSetup& setup, ClipSpaceVertices& out) { runTnl(setup, out, 0, out.count); }
+
+void runTnl(const TnlSetup& setup, ClipSpaceVertices& out, uint32_t begin, uint32_t end) {
+    KernelOutput part = kernelOutput(out);
+    part.data += begin;
+    part.clipCodes += begin;
+    part.first += begin;
+    part.count = end - begin;
     if (cpuHasAvx2())
-        runTnlAvx2(setup, kernelOutput(out));
+        runTnlAvx2(setup, part);
     else
-        runTnlSse2(setup, kernelOutput(out));
+        runTnlSse2(setup, part);
 }
 
 }  // namespace d3d8cpu::pipeline

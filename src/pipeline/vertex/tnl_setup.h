@@ -127,6 +127,11 @@ TnlSetup makeTnlSetup(const GeometryInput& input, const VertexState& vertex, con
 // Runs the kernel over out.count vertices starting at out.first (out already
 // sized for setup.components), in the best build this CPU runs.
 void runTnl(const TnlSetup& setup, ClipSpaceVertices& out);
+// Vertices [begin, end) of `out` only (threads process parts of a draw);
+// `begin` a multiple of kTnlRangeAlignment, so that no batch of the kernel
+// (whose stores are whole batches) writes into another part.
+constexpr uint32_t kTnlRangeAlignment = 16;
+void runTnl(const TnlSetup& setup, ClipSpaceVertices& out, uint32_t begin, uint32_t end);
 
 // The kernel's builds; they give the same bits (tests compare them). They
 // read the setup's raw views and write through KernelOutput only: an inline
