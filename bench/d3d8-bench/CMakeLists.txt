@@ -1,5 +1,5 @@
 # d3d8-bench: the scenes of SCENES.md rendered through the public API, one
-# JSON line per scene (see README.md in this folder). The scenes are a library
+# JSON line per scene (usage at the top of main.cpp). The scenes are a library
 # of their own, which the thread-determinism test (tests/image) renders too;
 # tests/CMakeLists.txt may add this folder first, so it is added once.
 if(TARGET d3d8bench_scenes)

@@ -4,6 +4,8 @@
 // Usage: d3d8-bench [--scene NAME[,NAME...]|all] [--width W] [--height H]
 //                   [--frames N] [--min-time S] [--out DIR] [--threads N]
 // --threads N sets the device option D3D8CPU_THREADS before CreateDevice.
+// Fields beyond the frame time: "api_us_per_draw" and "api_cpu_us_per_draw",
+// the wall and CPU time of the API thread in the scene's draw calls per draw.
 #include <d3d8.h>
 
 #include <algorithm>
