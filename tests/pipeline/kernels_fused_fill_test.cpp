@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "output_test_support.h"
+#include "pixel_test_support.h"
 #include "pipeline/draw_call.h"
 #include "pipeline/kernels/fused_fill.h"
 #include "pipeline/pixel/pixel_shading.h"
@@ -42,13 +43,18 @@ DrawCall diffuseDraw(Format color, bool blend, BlendFactor src, BlendFactor dst)
     return d;
 }
 
-// Random triangles: most inside the target, some far beyond it, some thin.
-ScreenPrimitives randomTriangles(uint32_t seed, bool perspective, bool withDiffuse) {
+// Random triangles: most inside the target, some far beyond it, some thin;
+// with `uv`, texture coordinates of set 0 in [-1.5, 2.5].
+ScreenPrimitives randomTriangles(uint32_t seed, bool perspective, bool withDiffuse, bool uv = false) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> pos(-20.0f, float(kWidth) + 20.0f), far(-400.0f, 600.0f);
-    std::uniform_real_distribution<float> color(-0.25f, 1.25f), rhw(0.1f, 3.0f), z(-0.1f, 1.1f);
+    std::uniform_real_distribution<float> color(-0.25f, 1.25f), rhw(0.1f, 3.0f), z(-0.1f, 1.1f), coord(-1.5f, 2.5f);
     ScreenPrimitives p;
     if (withDiffuse) p.layout.diffuse = p.layout.add(4);
+    if (uv) {
+        p.layout.texCoord[0] = p.layout.add(2);
+        p.layout.texCoordSize[0] = 2;
+    }
     for (int t = 0; t < 60; ++t) {
         for (int v = 0; v < 3; ++v) {
             const bool big = t % 7 == 0;
@@ -56,6 +62,10 @@ ScreenPrimitives randomTriangles(uint32_t seed, bool perspective, bool withDiffu
                                       perspective ? rhw(rng) : 1.0f};
             if (withDiffuse) {
                 for (int c = 0; c < 4; ++c) row.push_back(color(rng));
+            }
+            if (uv) {
+                row.push_back(coord(rng));
+                row.push_back(coord(rng));
             }
             const uint32_t i = p.vertexCount();
             p.vertices.insert(p.vertices.end(), row.begin(), row.end());
@@ -229,6 +239,131 @@ TEST(FusedFill, AbsentDiffuseIsWhite) {
             for (const Path path : supportedPaths()) expectSameBits(key, perspective, false, false, path, 100);
         }
     }
+}
+
+// Stage 0 MODULATE(TEXTURE, DIFFUSE) of a random texture: wrapped (32x16) or
+// clamped (20x12, not a power of two), point or bilinear.
+struct TextureKey {
+    Format format;
+    bool clamp;
+    TextureFilter filter;
+    TextureOp alphaOp;
+    ArgSource alphaArg;  // of SELECTARG1
+};
+
+void setTexture(DrawCall& d, const TextureKey& t, uint32_t seed) {
+    std::mt19937 rng(seed);
+    const uint32_t w = t.clamp ? 20 : 32, h = t.clamp ? 12 : 16;
+    std::vector<uint32_t> texels(size_t(w) * h);
+    for (uint32_t& texel : texels) texel = rng();
+    TextureStage& s = d.pixel.stages[0];
+    s.texture = makeTexture(TextureType::Texture2D, t.format, {level32(w, h, texels)});
+    s.colorOp = TextureOp::Modulate;
+    s.colorArg[1].source = ArgSource::Texture;
+    s.colorArg[2].source = ArgSource::Diffuse;
+    s.alphaOp = t.alphaOp;
+    s.alphaArg[1].source = t.alphaOp == TextureOp::Modulate ? ArgSource::Diffuse : t.alphaArg;
+    s.alphaArg[2].source = ArgSource::Texture;
+    s.sampler.magFilter = s.sampler.minFilter = t.filter;
+    s.sampler.addressU = s.sampler.addressV = t.clamp ? AddressMode::Clamp : AddressMode::Wrap;
+}
+
+// The textured fill against the batch path (whose fast sampler has the same
+// arithmetic: bit for bit) and against the REF device's generic kernels (the
+// fast sampler's single 1/255 scale is within a few float ulps of the
+// per-texel division: within 1 of 255 per channel).
+void expectTexturedBits(const Key& key, const TextureKey& texture, bool perspective, Path path, uint32_t seed) {
+    const ScreenPrimitives primitives = randomTriangles(seed, perspective, true, true);
+    DrawCall batches = diffuseDraw(key.format, key.blend, key.src, key.dst);
+    setTexture(batches, texture, seed + 3);
+    DrawCall fused = batches, reference = batches;
+    reference.pixel.genericKernels = true;
+    fused.output.color = makeSurface(key.format, kWidth, kHeight, 0);
+    reference.output.color = makeSurface(key.format, kWidth, kHeight, 0);
+    for (const DrawCall* d : {&batches, &fused, &reference}) fillRandom(d->output.color, seed + 1);
+    render(primitives, batches, Path::Generic);
+    render(primitives, reference, Path::Generic);
+    render(primitives, fused, path);
+    expectSameSurface(batches.output.color, fused.output.color, "pixel");
+    int far = 0;
+    for (int32_t y = 0; y < kHeight; ++y) {
+        for (int32_t x = 0; x < kWidth; ++x) {
+            const uint32_t a = pixelOf(reference.output.color, uint32_t(x), uint32_t(y));
+            const uint32_t b = pixelOf(fused.output.color, uint32_t(x), uint32_t(y));
+            if (!channelsNear(a, b, 1) && far++ < 5) {
+                ADD_FAILURE() << "REF " << x << "," << y << std::hex << ": 0x" << a << ", fused 0x" << b;
+            }
+        }
+    }
+}
+
+// The textured kernels exist in the AVX2 build only.
+TEST(FusedFill, TexturedGivesTheBatchPathsBits) {
+    if (!kernels::cpuSupports(kernels::FusedIsa::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU";
+    const TextureKey textures[] = {
+        {Format::A8R8G8B8, false, TextureFilter::Linear, TextureOp::Modulate, ArgSource::Diffuse},
+        {Format::A8R8G8B8, true, TextureFilter::Linear, TextureOp::SelectArg1, ArgSource::Texture},
+        {Format::X8R8G8B8, false, TextureFilter::Point, TextureOp::SelectArg1, ArgSource::Diffuse},
+        {Format::A8R8G8B8, true, TextureFilter::Point, TextureOp::Disable, ArgSource::Diffuse},
+        {Format::X8R8G8B8, true, TextureFilter::Linear, TextureOp::Modulate, ArgSource::Diffuse},
+    };
+    uint32_t seed = 500;
+    for (const TextureKey& texture : textures) {
+        for (const Key& key : {kKeys[0], kKeys[3], kKeys[5], kKeys[6]}) {
+            for (const bool perspective : {false, true}) {
+                SCOPED_TRACE(testing::Message() << "texture " << unsigned(texture.format) << " clamp " << texture.clamp
+                                                << " filter " << unsigned(texture.filter) << " alpha op "
+                                                << unsigned(texture.alphaOp) << " target " << unsigned(key.format)
+                                                << " blend " << unsigned(key.src) << "/" << unsigned(key.dst)
+                                                << " perspective " << perspective);
+                expectTexturedBits(key, texture, perspective, Path::FusedAvx2, seed++);
+            }
+        }
+    }
+}
+
+TEST(FusedFill, TexturedIsNotChosenWhereTheSamplerNeedsMore) {
+    if (!kernels::cpuSupports(kernels::FusedIsa::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU";
+    const ScreenPrimitives primitives = randomTriangles(5, false, true, true);
+    DrawCall base = diffuseDraw(Format::X8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::One);
+    setTexture(base, {Format::A8R8G8B8, false, TextureFilter::Linear, TextureOp::Modulate, ArgSource::Diffuse}, 9);
+    const raster::DrawInterpolation interpolation = raster::makeInterpolation(primitives.layout, base.raster);
+    std::optional<FusedFill> chosen = FusedFill::choose(base, interpolation, false);
+    ASSERT_TRUE(chosen.has_value());
+    EXPECT_EQ(chosen->isa(), kernels::FusedIsa::Avx2);
+    EXPECT_FALSE(chosen->useIsa(kernels::FusedIsa::Sse2));
+    EXPECT_FALSE(chosen->useIsa(kernels::FusedIsa::Avx512));
+    auto rejected = [&](auto change) {
+        DrawCall d = base;
+        change(d);
+        return !FusedFill::choose(d, interpolation, false).has_value();
+    };
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].sampler.mipFilter = MipFilter::Point; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].sampler.minFilter = TextureFilter::Point; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].sampler.addressU = AddressMode::Clamp; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].sampler.addressU = d.pixel.stages[0].sampler.addressV =
+                                               AddressMode::Mirror; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].projectComponent = 2; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].colorOp = TextureOp::Modulate2x; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].alphaOp = TextureOp::Add; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].colorArg[1].complement = true; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) {
+        d.pixel.stages[1].colorOp = TextureOp::SelectArg1;
+        d.pixel.stages[1].colorArg[1].source = ArgSource::Current;
+    }));
+    EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.specularEnable = true; }));
+    EXPECT_TRUE(rejected([](DrawCall& d) {
+        d.output.depthStencil = makeSurface(Format::D24S8, kWidth, kHeight, 0);
+        d.output.depthTest = true;
+    }));
+    EXPECT_TRUE(rejected([](DrawCall& d) {
+        std::vector<uint32_t> texels(20 * 12, 0xFF808080u);  // wrapping needs a power-of-two size
+        d.pixel.stages[0].texture = argbTexture(20, 12, texels);
+    }));
+    EXPECT_TRUE(rejected([](DrawCall& d) {
+        d.pixel.stages[0].texture =
+            makeTexture(TextureType::Texture2D, Format::R5G6B5, {LevelBytes{4, 4, 1, 8, 32, std::vector<uint8_t>(32)}});
+    }));
 }
 
 // The draws of the fill and blend scenes: one of them without a texture

@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "pipeline/output/output_stage.h"
+#include "pipeline/pixel/texture_sampler.h"
 
 namespace d3d8cpu::pipeline::kernels {
 namespace {
@@ -88,13 +89,93 @@ uint16_t diffuseTarget(unsigned channel) {
                                  sizeof(float));
 }
 
-FusedKernelPair kernelsFor(FusedIsa isa, bool alpha, FusedBlend blend, FusedDepth depth) {
+FusedKernelPair kernelsFor(FusedIsa isa, const FusedKey& key) {
     switch (isa) {
-        case FusedIsa::Avx512: return fusedKernelsAvx512(alpha, blend, depth);
-        case FusedIsa::Avx2: return fusedKernelsAvx2(alpha, blend, depth);
+        case FusedIsa::Avx512: return fusedKernelsAvx512(key);
+        case FusedIsa::Avx2: return fusedKernelsAvx2(key);
         case FusedIsa::Sse2: break;
     }
-    return fusedKernelsSse2(alpha, blend, depth);
+    return fusedKernelsSse2(key);
+}
+
+bool isDiffuseArg(const StageArg& arg) { return isDiffuseOrCurrent(arg); }
+
+bool isTextureArg(const StageArg& arg) {
+    return arg.source == ArgSource::Texture && !arg.complement && !arg.alphaReplicate;
+}
+
+// MODULATE of TEXTURE and DIFFUSE (CURRENT is diffuse at stage 0), in
+// either order.
+bool modulatesTextureByDiffuse(TextureOp op, const StageArg (&args)[3]) {
+    return op == TextureOp::Modulate && ((isTextureArg(args[1]) && isDiffuseArg(args[2])) ||
+                                         (isDiffuseArg(args[1]) && isTextureArg(args[2])));
+}
+
+// Stage 0 MODULATE(TEXTURE, DIFFUSE) with alpha MODULATE(TEXTURE, DIFFUSE),
+// SELECTARG of TEXTURE or of DIFFUSE, or DISABLE; stage 1 DISABLE; no
+// specular add, no fog. Sets which alphas the alpha is the product of.
+bool modulatesTexture(const PixelState& pixel, FusedTexture& texture) {
+    const TextureStage& s = pixel.stages[0];
+    if (pixel.specularEnable || pixel.fog.mode != FogBlendMode::None || s.resultToTemp ||
+        pixel.stages[1].colorOp != TextureOp::Disable || !modulatesTextureByDiffuse(s.colorOp, s.colorArg)) {
+        return false;
+    }
+    const StageArg* selected = s.alphaOp == TextureOp::SelectArg1   ? &s.alphaArg[1]
+                               : s.alphaOp == TextureOp::SelectArg2 ? &s.alphaArg[2]
+                                                                    : nullptr;
+    if (modulatesTextureByDiffuse(s.alphaOp, s.alphaArg)) {
+        texture.textureAlpha = texture.diffuseAlpha = true;
+    } else if (s.alphaOp == TextureOp::Disable || (selected && isDiffuseArg(*selected))) {
+        texture.textureAlpha = false;
+        texture.diffuseAlpha = true;
+    } else if (selected && isTextureArg(*selected)) {
+        texture.textureAlpha = true;
+        texture.diffuseAlpha = false;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+bool isPowerOfTwo(uint32_t v) { return v != 0 && (v & (v - 1)) == 0; }
+
+// The sampler states whose fast-sampler path is one level without a level
+// of detail (MAG and MIN both point or both not, no mipmapping), both axes
+// wrapped or both clamped; the level of a bound 2-D A8R8G8B8 / X8R8G8B8
+// texture as the fast sampler reads it.
+bool fusedSampler(const TextureStage& stage, FusedTexture& texture, FusedKey& key) {
+    const SampledTexture* t = stage.texture.get();
+    if (!t || t->type != TextureType::Texture2D || !t->format || !t->format->decodeFloat || t->levelCount == 0 ||
+        stage.projectComponent >= 0) {
+        return false;
+    }
+    const format::Format f = t->format->format;
+    if (f != format::Format::A8R8G8B8 && f != format::Format::X8R8G8B8) return false;
+    const SamplerBinding binding = makeSamplerBinding(stage);
+    const SamplerState& st = binding.state;
+    if (st.mipFilter != MipFilter::None || st.minFilter == TextureFilter::Anisotropic ||
+        (st.magFilter == TextureFilter::Point) != (st.minFilter == TextureFilter::Point) ||
+        st.addressU != st.addressV ||
+        (st.addressU != AddressMode::Wrap && st.addressU != AddressMode::Clamp)) {
+        return false;
+    }
+    const TextureLevel& level = t->level(0, binding.firstLevel);
+    key.clamp = st.addressU == AddressMode::Clamp;
+    if (!key.clamp && (!isPowerOfTwo(level.width) || !isPowerOfTwo(level.height))) return false;
+    key.filter = st.magFilter == TextureFilter::Point ? FusedFilter::Point : FusedFilter::Linear;
+    texture.bits = level.bits();
+    texture.pitch = level.pitch;
+    texture.width = int32_t(level.width);
+    texture.height = int32_t(level.height);
+    texture.maskU = int32_t(level.width) - 1;
+    texture.maskV = int32_t(level.height) - 1;
+    texture.alphaOr = f == format::Format::X8R8G8B8 ? 0xFF : 0;
+    return true;
+}
+
+uint16_t texCoordTarget(unsigned component) {
+    return static_cast<uint16_t>(
+        (offsetof(PixelBatch, texCoord) + component * sizeof(float) * kBatchPixels) / sizeof(float));
 }
 
 }  // namespace
@@ -113,22 +194,26 @@ bool cpuSupports(FusedIsa isa) {
 
 std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::DrawInterpolation& interpolation,
                                            bool reference) {
-    if (reference || draw.pixel.genericKernels || draw.raster.samples != 1 || !shadesDiffuse(draw.pixel)) {
+    if (reference || draw.pixel.genericKernels || draw.raster.samples != 1) return std::nullopt;
+    FusedFill f;
+    const bool untextured = shadesDiffuse(draw.pixel);
+    if (!untextured && !(modulatesTexture(draw.pixel, f.m_target.texture) &&
+                         fusedSampler(draw.pixel.stages[0], f.m_target.texture, f.m_key))) {
         return std::nullopt;
     }
     const OutputState& st = draw.output;
     if (!st.color || st.color.samples != 1) return std::nullopt;
     const output::OutputContext c = output::makeOutputContext(st);
     bool hasAlpha = false;
-    if (st.alphaTest || c.stencil || c.colorWriteBits != c.colorPixelBits ||
-        !isArgb8888(*c.colorFormat, hasAlpha)) {
+    if (st.alphaTest || c.stencil || c.colorWriteBits != c.colorPixelBits || !isArgb8888(*c.colorFormat, hasAlpha)) {
         return std::nullopt;
     }
     for (const float scale : c.ditherScale) {
         if (scale != 0.0f) return std::nullopt;
     }
-    FusedFill f;
-    if (!blendKey(st, f.m_blend) || !depthKey(c, draw.raster, f.m_depth)) return std::nullopt;
+    if (!blendKey(st, f.m_key.blend) || !depthKey(c, draw.raster, f.m_key.depth)) return std::nullopt;
+    // The textured kernels have no depth test.
+    if (!untextured && f.m_key.depth != FusedDepth::None) return std::nullopt;
 
     const raster::InterpolationLayout& layout = interpolation.polygons;
     for (unsigned k = 0; k < layout.count; ++k) {
@@ -136,21 +221,38 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
             if (layout.components[k].target != diffuseTarget(ch)) continue;
             (k < layout.smoothCount ? f.m_smoothPlane : f.m_flatPlane)[ch] = int16_t(k);
         }
+        for (unsigned uv = 0; uv < 2; ++uv) {
+            if (k < layout.smoothCount && layout.components[k].target == texCoordTarget(uv)) f.m_uvPlane[uv] = int16_t(k);
+        }
     }
-    f.m_alpha = hasAlpha;
-    f.m_target = FusedTarget{c.color, c.colorPitch, c.depth, c.depthPitch};
+    if (!untextured) {
+        // Texture coordinates always interpolate; a draw without them reads (0, 0).
+        if (f.m_uvPlane[0] < 0 || f.m_uvPlane[1] < 0) return std::nullopt;
+        f.m_texture = draw.pixel.stages[0].texture;
+    }
+    f.m_key.alpha = hasAlpha;
+    f.m_target.color = c.color;
+    f.m_target.pitch = c.colorPitch;
+    f.m_target.depth = c.depth;
+    f.m_target.depthPitch = c.depthPitch;
     f.m_offset = draw.raster.sampleOffsets[0];
-    f.m_isa = cpuSupports(FusedIsa::Avx512) ? FusedIsa::Avx512
-              : cpuSupports(FusedIsa::Avx2) ? FusedIsa::Avx2
-                                            : FusedIsa::Sse2;
-    f.m_kernels = kernelsFor(f.m_isa, hasAlpha, f.m_blend, f.m_depth);
+    // Textured: the AVX2 build or nothing (see fused_fill_impl.h).
+    f.m_isa = !untextured                       ? FusedIsa::Avx2
+              : cpuSupports(FusedIsa::Avx512) ? FusedIsa::Avx512
+              : cpuSupports(FusedIsa::Avx2)   ? FusedIsa::Avx2
+                                              : FusedIsa::Sse2;
+    if (!cpuSupports(f.m_isa)) return std::nullopt;
+    f.m_kernels = kernelsFor(f.m_isa, f.m_key);
+    if (!f.m_kernels.affine) return std::nullopt;
     return f;
 }
 
 bool FusedFill::useIsa(FusedIsa isa) {
     if (!cpuSupports(isa)) return false;
+    const FusedKernelPair kernels = kernelsFor(isa, m_key);
+    if (!kernels.affine) return false;
     m_isa = isa;
-    m_kernels = kernelsFor(isa, m_alpha, m_blend, m_depth);
+    m_kernels = kernels;
     return true;
 }
 
@@ -189,6 +291,10 @@ void FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     t.rhw = FusedPlane{rhw.a, rhw.dadx, rhw.dady};
     const raster::Plane& depth = planes[raster::kDepthPlane];
     t.depth = FusedPlane{depth.a, depth.dadx, depth.dady};
+    for (unsigned uv = 0; uv < 2; ++uv) {
+        const raster::Plane& q = attributes[m_uvPlane[uv] >= 0 ? m_uvPlane[uv] : 0];
+        t.uv[uv] = FusedPlane{q.a, q.dadx, q.dady};
+    }
     const FusedTriangleFn kernel = p.perspective ? m_kernels.perspective : m_kernels.affine;
     for (int32_t left = r.left; left < r.right; left += kFusedMaxColumns) {
         t.left = left;

@@ -1,10 +1,12 @@
-// The fused colour fill of a draw: untextured triangles whose pixel colour is
-// the interpolated diffuse colour, into an 8:8:8:8 target without stencil or
-// alpha test, with no depth test or LESS / LESSEQUAL on a 24-bit depth,
-// opaque or with one of the common blends. Chosen
+// The fused fill of a draw: triangles whose pixel colour is the interpolated
+// diffuse colour, or (textured) stage 0 MODULATE(TEXTURE, DIFFUSE) of one
+// A8R8G8B8 / X8R8G8B8 level without mipmapping, into an 8:8:8:8 target
+// without stencil or alpha test, with no depth test or (untextured) LESS /
+// LESSEQUAL on a 24-bit depth, opaque or with one of the common blends. Chosen
 // once per draw; read-only afterwards, so every tile worker may share it.
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "pipeline/draw_call.h"
@@ -32,8 +34,9 @@ public:
     // the generic path gives them.
     void triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
 
-    // The instruction set of the kernels: the widest the CPU has, unless a
-    // test asks for another with useIsa (false: the CPU lacks it).
+    // The instruction set of the kernels: the widest the CPU has (textured:
+    // AVX2), unless a test asks for another with useIsa (false: the CPU or
+    // the build lacks it for this key).
     FusedIsa isa() const { return m_isa; }
     bool useIsa(FusedIsa isa);
 
@@ -42,15 +45,16 @@ private:
 
     FusedTarget m_target{};
     FusedKernelPair m_kernels{};
-    bool m_alpha = false;
-    FusedBlend m_blend = FusedBlend::Off;
-    FusedDepth m_depth = FusedDepth::None;
+    FusedKey m_key{};
     FusedIsa m_isa = FusedIsa::Sse2;
     SampleOffset m_offset{};
     // Attribute plane of diffuse r, g, b, a (relative to the first attribute
     // plane), or -1; flat channels read m_flatPlane's value, absent ones 1.
     int16_t m_smoothPlane[4] = {-1, -1, -1, -1};
     int16_t m_flatPlane[4] = {-1, -1, -1, -1};
+    int16_t m_uvPlane[2] = {-1, -1};  // textured: the planes of stage 0's u and v
+    // Keeps the sampled level alive as long as the draw (it is the draw's).
+    std::shared_ptr<const SampledTexture> m_texture;
 };
 
 }  // namespace d3d8cpu::pipeline::kernels

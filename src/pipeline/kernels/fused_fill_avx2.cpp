@@ -5,8 +5,6 @@
 
 namespace d3d8cpu::pipeline::kernels {
 
-FusedKernelPair fusedKernelsAvx2(bool alpha, FusedBlend blend, FusedDepth depth) {
-    return kernelsFor(alpha, blend, depth);
-}
+FusedKernelPair fusedKernelsAvx2(const FusedKey& key) { return kernelsFor(key); }
 
 }  // namespace d3d8cpu::pipeline::kernels

@@ -5,8 +5,6 @@
 
 namespace d3d8cpu::pipeline::kernels {
 
-FusedKernelPair fusedKernelsAvx512(bool alpha, FusedBlend blend, FusedDepth depth) {
-    return kernelsFor(alpha, blend, depth);
-}
+FusedKernelPair fusedKernelsAvx512(const FusedKey& key) { return kernelsFor(key); }
 
 }  // namespace d3d8cpu::pipeline::kernels

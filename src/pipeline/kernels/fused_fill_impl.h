@@ -148,6 +148,91 @@ D3D8CPU_FUSED_INLINE Ints shade(const Floats (&c)[4], Ints old) {
     return pixel;
 }
 
+// The fast sampler's arithmetic (sampler_fast_argb8*.cpp, sampler_math.h)
+// lane for lane: floor with the +-1e9 clamp (MAXPS, MINPS order, NaN reads
+// the low clamp), weights clamped to [0, 1], raw 0..255 texels blended as
+// a + (b - a) t, one scale by 1/255 at the end.
+D3D8CPU_FUSED_INLINE Ints floorToInts(Floats x) {
+    x = select(x > splat(-1.0e9f), x, splat(-1.0e9f));
+    x = select(x < splat(1.0e9f), x, splat(1.0e9f));
+    const Ints i = __builtin_convertvector(x, Ints);
+    return i + (Ints)(__builtin_convertvector(i, Floats) > x);
+}
+
+template <bool kClamp>
+D3D8CPU_FUSED_INLINE Ints address(Ints index, int32_t size, int32_t mask) {
+    if constexpr (kClamp) {
+        index = index & (Ints)(index > splatI(0));
+        const Ints limit = splatI(size - 1);
+        const Ints inside = (Ints)(index < limit);
+        return (inside & index) | (~inside & limit);
+    } else {
+        return index & splatI(mask);
+    }
+}
+
+D3D8CPU_FUSED_INLINE Ints gatherTexels(const FusedTexture& t, Ints x, Ints y) {
+    const Ints offset = y * splatI(int32_t(t.pitch)) + (x << 2);
+#if defined(__AVX512F__)
+    __m512i o;
+    std::memcpy(&o, &offset, sizeof o);
+    // The masked form with every lane selected: the plain one starts from an
+    // undefined vector, which GCC 12 warns about.
+    const __m512i g = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, o, t.bits, 1);
+    Ints r;
+    std::memcpy(&r, &g, sizeof r);
+    return r;
+#elif defined(__AVX2__)
+    __m256i o;
+    std::memcpy(&o, &offset, sizeof o);
+    const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(t.bits), o, 1);
+    Ints r;
+    std::memcpy(&r, &g, sizeof r);
+    return r;
+#else
+    Ints r;
+    for (unsigned k = 0; k < kLanes; ++k) {
+        int32_t texel;
+        std::memcpy(&texel, t.bits + offset[k], 4);
+        r[k] = texel;
+    }
+    return r;
+#endif
+}
+
+D3D8CPU_FUSED_INLINE void texels(const FusedTexture& t, Ints x, Ints y, Floats (&c)[4]) {
+    const Ints v = gatherTexels(t, x, y);
+    c[0] = __builtin_convertvector((v >> 16) & splatI(0xFF), Floats);
+    c[1] = __builtin_convertvector((v >> 8) & splatI(0xFF), Floats);
+    c[2] = __builtin_convertvector(v & splatI(0xFF), Floats);
+    c[3] = __builtin_convertvector(((v >> 24) & splatI(0xFF)) | splatI(t.alphaOr), Floats);
+}
+
+D3D8CPU_FUSED_INLINE Floats lerp(Floats a, Floats b, Floats t) { return a + (b - a) * t; }
+
+template <FusedFilter F, bool kClamp>
+D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats v, Floats (&c)[4]) {
+    const Floats x = u * splat(float(t.width)), y = v * splat(float(t.height));
+    if constexpr (F == FusedFilter::Point) {
+        texels(t, address<kClamp>(floorToInts(x), t.width, t.maskU), address<kClamp>(floorToInts(y), t.height, t.maskV),
+               c);
+    } else {
+        const Floats fx = x - splat(0.5f), fy = y - splat(0.5f);
+        const Ints ix = floorToInts(fx), iy = floorToInts(fy);
+        const Floats tx = saturate(fx - __builtin_convertvector(ix, Floats));
+        const Floats ty = saturate(fy - __builtin_convertvector(iy, Floats));
+        const Ints x0 = address<kClamp>(ix, t.width, t.maskU), x1 = address<kClamp>(ix + splatI(1), t.width, t.maskU);
+        const Ints y0 = address<kClamp>(iy, t.height, t.maskV), y1 = address<kClamp>(iy + splatI(1), t.height, t.maskV);
+        Floats t00[4], t10[4], t01[4], t11[4];
+        texels(t, x0, y0, t00);
+        texels(t, x1, y0, t10);
+        texels(t, x0, y1, t01);
+        texels(t, x1, y1, t11);
+        for (unsigned k = 0; k < 4; ++k) c[k] = lerp(lerp(t00[k], t10[k], tx), lerp(t01[k], t11[k], tx), ty);
+    }
+    for (unsigned k = 0; k < 4; ++k) c[k] = c[k] * splat(1.0f / 255.0f);
+}
+
 template <FusedDepth D>
 constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
 
@@ -158,45 +243,73 @@ D3D8CPU_FUSED_INLINE Ints quantizeDepth24(Floats depth) {
     return __builtin_convertvector(d * splatD(16777215.0) + splatD(0.5), Ints);
 }
 
-constexpr unsigned kRhwColumn = 4, kDepthColumn = 5;
+constexpr unsigned kRhwColumn = 4, kDepthColumn = 5, kUColumn = 6, kVColumn = 7, kPlaneCount = 8;
 
-template <bool kAlpha, FusedBlend B, FusedDepth D, bool kPerspective>
+template <bool kAlpha, FusedBlend B, FusedDepth D, bool kPerspective, FusedFilter F, bool kClamp>
 void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const int32_t width = t.right - t.left;
-    alignas(32) float column[6][kColumns];
-    const FusedPlane* planes[6] = {&t.channel[0], &t.channel[1], &t.channel[2], &t.channel[3], &t.rhw, &t.depth};
-    bool used[6] = {true, true, true, true, kPerspective, D != FusedDepth::None};
+    alignas(64) float column[kPlaneCount][kColumns];
+    const FusedPlane* planes[kPlaneCount] = {&t.channel[0], &t.channel[1], &t.channel[2], &t.channel[3],
+                                             &t.rhw,        &t.depth,      &t.uv[0],      &t.uv[1]};
+    constexpr bool kTextured = F != FusedFilter::None;
+    const bool used[kPlaneCount] = {true, true, true, true, kPerspective, D != FusedDepth::None, kTextured, kTextured};
     for (int32_t i = 0; i < width; i += int32_t(kLanes)) {
         Ints x = splatI(t.left + i);
         for (unsigned k = 0; k < kLanes; ++k) x[k] += int32_t(k);
         const Floats fx = __builtin_convertvector(x, Floats) - splat(t.x0);
-        for (unsigned p = 0; p < 6; ++p) {
+        for (unsigned p = 0; p < kPlaneCount; ++p) {
             if (used[p]) store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
         }
     }
     Ints smooth[4];
     for (unsigned c = 0; c < 4; ++c) smooth[c] = splatI(t.smooth[c] ? -1 : 0);
+    const Ints textureAlpha = splatI(target.texture.textureAlpha ? -1 : 0);
+    const Ints diffuseAlpha = splatI(target.texture.diffuseAlpha ? -1 : 0);
 
+    // Per edge, a(y) = c + dx * y and the row's bound floor(a(y) / |dy|),
+    // stepped exactly from row to row (quotient and remainder), so only the
+    // first row divides.
+    int64_t quotient[3], remainder[3], quotientStep[3], remainderStep[3], divisor[3];
+    for (uint32_t e = 0; e < t.edgeCount; ++e) {
+        const int64_t a = t.edgeC[e] + int64_t(t.edgeDx[e]) * t.top;
+        divisor[e] = t.edgeDy[e] > 0 ? t.edgeDy[e] : -int64_t(t.edgeDy[e]);
+        if (divisor[e] == 0) {
+            quotient[e] = a;  // the sign of a decides the whole row
+            quotientStep[e] = t.edgeDx[e];
+            continue;
+        }
+        quotient[e] = floorDivide(a, divisor[e]);
+        remainder[e] = a - quotient[e] * divisor[e];
+        quotientStep[e] = floorDivide(t.edgeDx[e], divisor[e]);
+        remainderStep[e] = t.edgeDx[e] - quotientStep[e] * divisor[e];
+    }
     for (int32_t y = t.top; y < t.bottom; ++y) {
         int32_t left = t.left, right = t.right;
         for (uint32_t e = 0; e < t.edgeCount; ++e) {
-            const int64_t a = t.edgeC[e] + int64_t(t.edgeDx[e]) * y;
-            const int32_t dy = t.edgeDy[e];
-            if (dy > 0) {
-                const int64_t last = floorDivide(a, dy);  // a - dy * x >= 0 up to here
-                if (last + 1 < right) right = int32_t(last + 1 > left ? last + 1 : left);
-            } else if (dy < 0) {
-                const int64_t first = -floorDivide(a, -int64_t(dy));
-                if (first > left) left = int32_t(first < right ? first : right);
-            } else if (a < 0) {
+            const int64_t q = quotient[e];
+            if (t.edgeDy[e] > 0) {
+                // a - dy * x >= 0 up to x = q
+                if (q + 1 < right) right = int32_t(q + 1 > left ? q + 1 : left);
+            } else if (t.edgeDy[e] < 0) {
+                // a + |dy| x >= 0 from x = -q on
+                if (-q > left) left = int32_t(-q < right ? -q : right);
+            } else if (q < 0) {
                 right = left;
+            }
+            quotient[e] += quotientStep[e];
+            if (divisor[e] != 0) {
+                remainder[e] += remainderStep[e];
+                if (remainder[e] >= divisor[e]) {
+                    remainder[e] -= divisor[e];
+                    ++quotient[e];
+                }
             }
         }
         if (left >= right) continue;
 
         const float fy = static_cast<float>(y) - t.y0;
-        Floats row[6];
-        for (unsigned p = 0; p < 6; ++p) row[p] = used[p] ? splat(planes[p]->dady * fy) : splat(0.0f);
+        Floats row[kPlaneCount];
+        for (unsigned p = 0; p < kPlaneCount; ++p) row[p] = used[p] ? splat(planes[p]->dady * fy) : splat(0.0f);
         uint32_t* out = reinterpret_cast<uint32_t*>(target.color + size_t(y) * target.pitch) + left;
         uint32_t* depthOut = nullptr;
         if constexpr (D != FusedDepth::None) {
@@ -222,9 +335,24 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
             }
             Floats c[4];
             for (unsigned ch = 0; ch < 4; ++ch) c[ch] = load(column[ch] + i) + row[ch];
+            Floats w = splat(1.0f);
             if constexpr (kPerspective) {
-                const Floats w = splat(1.0f) / (load(column[kRhwColumn] + i) + row[kRhwColumn]);
+                w = splat(1.0f) / (load(column[kRhwColumn] + i) + row[kRhwColumn]);
                 for (unsigned ch = 0; ch < 4; ++ch) c[ch] = c[ch] * select(smooth[ch], w, splat(1.0f));
+            }
+            if constexpr (kTextured) {
+                // MODULATE(TEXTURE, DIFFUSE): the product of the two (in
+                // either order, the same float); alpha the product of the
+                // ones the alpha operation reads.
+                Floats u = load(column[kUColumn] + i) + row[kUColumn], v = load(column[kVColumn] + i) + row[kVColumn];
+                if constexpr (kPerspective) {
+                    u = u * w;
+                    v = v * w;
+                }
+                Floats tex[4];
+                sampleTexture<F, kClamp>(target.texture, u, v, tex);
+                for (unsigned ch = 0; ch < 3; ++ch) c[ch] = tex[ch] * c[ch];
+                c[3] = select(textureAlpha, tex[3], splat(1.0f)) * select(diffuseAlpha, c[3], splat(1.0f));
             }
             Ints old = splatI(0);
             if constexpr (B != FusedBlend::Off || D != FusedDepth::None) old = loadPixels(out, n);
@@ -235,14 +363,34 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
     }
 }
 
-template <bool kAlpha, FusedBlend B, FusedDepth D>
+template <bool kAlpha, FusedBlend B, FusedDepth D, FusedFilter F = FusedFilter::None, bool kClamp = false>
 FusedKernelPair pairFor() {
-    return {&fillTriangle<kAlpha, B, D, false>, &fillTriangle<kAlpha, B, D, true>};
+    return {&fillTriangle<kAlpha, B, D, false, F, kClamp>, &fillTriangle<kAlpha, B, D, true, F, kClamp>};
+}
+
+// The textured kernels exist in the AVX2 build only: measured on the
+// project's machine (particles), the SSE2 build's per-lane texel loads and
+// the AVX-512 build's 16-lane gathers are slower than the batch path, the
+// AVX2 build's 8-lane gathers much faster.
+template <bool kAlpha, FusedBlend B>
+FusedKernelPair byTexture([[maybe_unused]] const FusedKey& key) {
+#if defined(__AVX2__) && !defined(__AVX512F__)
+    constexpr FusedDepth N = FusedDepth::None;
+    if (key.filter == FusedFilter::Point) {
+        return key.clamp ? pairFor<kAlpha, B, N, FusedFilter::Point, true>()
+                         : pairFor<kAlpha, B, N, FusedFilter::Point, false>();
+    }
+    return key.clamp ? pairFor<kAlpha, B, N, FusedFilter::Linear, true>()
+                     : pairFor<kAlpha, B, N, FusedFilter::Linear, false>();
+#else
+    return {nullptr, nullptr};
+#endif
 }
 
 template <bool kAlpha, FusedBlend B>
-FusedKernelPair byDepth(FusedDepth depth) {
-    switch (depth) {
+FusedKernelPair byDepth(const FusedKey& key) {
+    if (key.filter != FusedFilter::None) return key.depth == FusedDepth::None ? byTexture<kAlpha, B>(key) : FusedKernelPair{};
+    switch (key.depth) {
         case FusedDepth::None: return pairFor<kAlpha, B, FusedDepth::None>();
         case FusedDepth::Less: return pairFor<kAlpha, B, FusedDepth::Less>();
         case FusedDepth::LessEqual: return pairFor<kAlpha, B, FusedDepth::LessEqual>();
@@ -253,18 +401,18 @@ FusedKernelPair byDepth(FusedDepth depth) {
 }
 
 template <bool kAlpha>
-FusedKernelPair byBlend(FusedBlend blend, FusedDepth depth) {
-    switch (blend) {
-        case FusedBlend::Off: return byDepth<kAlpha, FusedBlend::Off>(depth);
-        case FusedBlend::SrcAlphaInvSrcAlpha: return byDepth<kAlpha, FusedBlend::SrcAlphaInvSrcAlpha>(depth);
-        case FusedBlend::SrcAlphaOne: return byDepth<kAlpha, FusedBlend::SrcAlphaOne>(depth);
-        case FusedBlend::OneOne: return byDepth<kAlpha, FusedBlend::OneOne>(depth);
+FusedKernelPair byBlend(const FusedKey& key) {
+    switch (key.blend) {
+        case FusedBlend::Off: return byDepth<kAlpha, FusedBlend::Off>(key);
+        case FusedBlend::SrcAlphaInvSrcAlpha: return byDepth<kAlpha, FusedBlend::SrcAlphaInvSrcAlpha>(key);
+        case FusedBlend::SrcAlphaOne: return byDepth<kAlpha, FusedBlend::SrcAlphaOne>(key);
+        case FusedBlend::OneOne: return byDepth<kAlpha, FusedBlend::OneOne>(key);
     }
     return {nullptr, nullptr};
 }
 
-D3D8CPU_FUSED_INLINE FusedKernelPair kernelsFor(bool alpha, FusedBlend blend, FusedDepth depth) {
-    return alpha ? byBlend<true>(blend, depth) : byBlend<false>(blend, depth);
+D3D8CPU_FUSED_INLINE FusedKernelPair kernelsFor(const FusedKey& key) {
+    return key.alpha ? byBlend<true>(key) : byBlend<false>(key);
 }
 
 }  // namespace

@@ -16,6 +16,11 @@ enum class FusedBlend : uint8_t { Off, SrcAlphaInvSrcAlpha, SrcAlphaOne, OneOne 
 // D24X8, D24X4S4), LESS or LESSEQUAL, written or not.
 enum class FusedDepth : uint8_t { None, Less, LessEqual, LessNoWrite, LessEqualNoWrite };
 
+// The texture stage of the textured fill: none (the colour fill), or stage 0
+// MODULATE(TEXTURE, DIFFUSE) sampled from one A8R8G8B8 / X8R8G8B8 level,
+// point or bilinear, both axes wrapped (power-of-two sizes) or clamped.
+enum class FusedFilter : uint8_t { None, Point, Linear };
+
 // The widest span of columns one kernel call covers (a tile's width).
 constexpr int32_t kFusedMaxColumns = 64;
 
@@ -40,6 +45,19 @@ struct FusedTriangle {
     bool smooth[4];
     FusedPlane rhw;    // used by the perspective kernel only
     FusedPlane depth;  // used with a depth test only
+    FusedPlane uv[2];  // texture coordinates (over w in perspective), textured kernels only
+};
+
+// The sampled level and the alpha rule of the textured kernels, as the fast
+// sampler addresses it (sampler_fast_kernels.h's Level).
+struct FusedTexture {
+    const uint8_t* bits;
+    uint32_t pitch;
+    int32_t width, height;
+    int32_t maskU, maskV;  // size - 1 (wrapping needs power-of-two sizes)
+    int32_t alphaOr;       // 0xFF for X8R8G8B8 (alpha reads 255), else 0
+    bool textureAlpha;     // alpha = texture alpha times ...
+    bool diffuseAlpha;     // ... diffuse alpha (either or both)
 };
 
 struct FusedTarget {
@@ -47,6 +65,7 @@ struct FusedTarget {
     uint32_t pitch;
     uint8_t* depth;  // pixel (0, 0) of the depth buffer, with a depth key
     uint32_t depthPitch;
+    FusedTexture texture;  // textured kernels only
 };
 
 using FusedTriangleFn = void (*)(const FusedTarget& target, const FusedTriangle& triangle);
@@ -57,8 +76,17 @@ struct FusedKernelPair {
 };
 
 // The instances for a key, one per instruction set; all give the same bits.
-FusedKernelPair fusedKernelsSse2(bool alpha, FusedBlend blend, FusedDepth depth);
-FusedKernelPair fusedKernelsAvx2(bool alpha, FusedBlend blend, FusedDepth depth);
-FusedKernelPair fusedKernelsAvx512(bool alpha, FusedBlend blend, FusedDepth depth);
+// Textured keys (filter not None) exist for depth None only, and in the AVX2
+// build only (null elsewhere); `clamp` matters only for them.
+struct FusedKey {
+    bool alpha;  // A8R8G8B8 target (else X8R8G8B8)
+    FusedBlend blend;
+    FusedDepth depth;
+    FusedFilter filter;
+    bool clamp;
+};
+FusedKernelPair fusedKernelsSse2(const FusedKey& key);
+FusedKernelPair fusedKernelsAvx2(const FusedKey& key);
+FusedKernelPair fusedKernelsAvx512(const FusedKey& key);
 
 }  // namespace d3d8cpu::pipeline::kernels

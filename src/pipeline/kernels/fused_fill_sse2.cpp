@@ -3,8 +3,6 @@
 
 namespace d3d8cpu::pipeline::kernels {
 
-FusedKernelPair fusedKernelsSse2(bool alpha, FusedBlend blend, FusedDepth depth) {
-    return kernelsFor(alpha, blend, depth);
-}
+FusedKernelPair fusedKernelsSse2(const FusedKey& key) { return kernelsFor(key); }
 
 }  // namespace d3d8cpu::pipeline::kernels
