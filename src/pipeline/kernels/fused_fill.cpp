@@ -256,7 +256,8 @@ bool FusedFill::useIsa(FusedIsa isa) {
     return true;
 }
 
-void FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const {
+bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const {
+    if ((r.right - r.left) * (r.bottom - r.top) < kMinPixels) return false;
     FusedTriangle t;
     t.edgeCount = 0;
     for (const raster::EdgeFunction& e : p.edges) {
@@ -266,7 +267,7 @@ void FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
                               at(r.right - 1, r.bottom - 1)};
         // A linear function is extreme at the rectangle's corners.
         if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0 && f[3] >= 0) continue;
-        if (f[0] < 0 && f[1] < 0 && f[2] < 0 && f[3] < 0) return;
+        if (f[0] < 0 && f[1] < 0 && f[2] < 0 && f[3] < 0) return true;
         t.edgeC[t.edgeCount] = c;
         t.edgeDx[t.edgeCount] = e.dx;
         t.edgeDy[t.edgeCount] = e.dy;
@@ -301,6 +302,7 @@ void FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
         t.right = std::min(r.right, left + kFusedMaxColumns);
         kernel(m_target, t);
     }
+    return true;
 }
 
 }  // namespace d3d8cpu::pipeline::kernels

@@ -31,8 +31,14 @@ public:
 
     // Draws the pixels of triangle `p` (planes at `planes`) inside `r` (one
     // tile, already inside the scissor), exactly those and with the colours
-    // the generic path gives them.
-    void triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
+    // the batch path gives them; false (nothing drawn) when the rectangle is
+    // too small to pay for the kernel's set-up: the batch path draws it.
+    bool triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
+
+    // Rectangles of fewer pixels go to the batch path (measured on the
+    // geometry scene's triangles of a few pixels: the batch path is faster
+    // there; both give the same bits).
+    static constexpr int32_t kMinPixels = 64;
 
     // The instruction set of the kernels: the widest the CPU has (textured:
     // AVX2), unless a test asks for another with useIsa (false: the CPU or

@@ -136,8 +136,7 @@ void TileRasterizer::renderTile(const PixelRect& tile, std::span<const uint32_t>
         const PixelRect r{std::max(p.bounds.left, tile.left), std::max(p.bounds.top, tile.top),
                           std::min(p.bounds.right, tile.right), std::min(p.bounds.bottom, tile.bottom)};
         if (r.empty()) continue;
-        if (m_fused && p.kind == PrimitiveKind::Triangle) {
-            m_fused->triangle(p, &m_setup.planes[p.planes], r);
+        if (m_fused && p.kind == PrimitiveKind::Triangle && m_fused->triangle(p, &m_setup.planes[p.planes], r)) {
             continue;
         }
         m_primitive = &p;

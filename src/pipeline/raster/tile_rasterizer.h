@@ -34,8 +34,9 @@ public:
     // The batch whose attribute defaults (fillBatchDefaults) persist between batches.
     PixelBatch& batch() { return m_batch; }
 
-    // Triangles go to `fused` (the draw's fused colour fill, shared read-only
-    // by every worker) instead of the batches; null: the batch path.
+    // Triangles go to `fused` (the draw's fused fill, shared read-only by
+    // every worker) instead of the batches, unless it declines one (small
+    // ones); null: the batch path.
     void setFusedFill(const kernels::FusedFill* fused) { m_fused = fused; }
 
     void renderTile(const PixelRect& tile, std::span<const uint32_t> primitives);
