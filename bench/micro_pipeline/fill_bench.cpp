@@ -2,9 +2,13 @@
 // quad (two triangles) into a 1024x768 X8R8G8B8 target, opaque and with
 // SRCALPHA/INVSRCALPHA, through the fused colour fill (SSE2, AVX2, AVX-512), the
 // batch path with the output fast path, and the generic path (the REF
-// device's), in pixels per second.
+// device's), in pixels per second; and the same quad textured (MODULATE of a
+// bilinear 64x64 A8R8G8B8 texture, SRCALPHA/ONE as in `particles`) through
+// the fused textured fill (AVX2) and the batch path.
 #include <benchmark/benchmark.h>
 
+#include <cstring>
+#include <memory>
 #include <optional>
 
 #include "core/resource_memory.h"
@@ -29,13 +33,36 @@ struct PixelStages {
     const output::OutputStage* output;
 };
 
-void fillBench(benchmark::State& st, FillPath path, bool blend) {
+std::shared_ptr<SampledTexture> noiseTexture() {
+    constexpr uint32_t kSize = 64;
+    auto memory = core::ResourceMemory::allocate(kSize * kSize * 4);
+    uint32_t state = 7;
+    for (uint32_t i = 0; i < kSize * kSize; ++i) {
+        state = state * 1103515245u + 12345u;
+        std::memcpy(memory->data() + 4 * i, &state, 4);
+    }
+    auto t = std::make_shared<SampledTexture>();
+    t->type = TextureType::Texture2D;
+    t->format = format::findFormat(format::Format::A8R8G8B8);
+    t->levelCount = 1;
+    TextureLevel level;
+    level.memory = memory;
+    level.pitch = kSize * 4;
+    level.slicePitch = kSize * kSize * 4;
+    level.width = level.height = kSize;
+    t->levels.push_back(level);
+    return t;
+}
+
+void fillBench(benchmark::State& st, FillPath path, bool blend, bool textured = false) {
     ScreenPrimitives p;
     p.layout.diffuse = p.layout.add(4);
+    p.layout.texCoord[0] = p.layout.add(2);
+    p.layout.texCoordSize[0] = 2;
     const float a = blend ? 0.5f : 1.0f;
-    const float rows[4][8] = {{0, 0, 0.5f, 1, 1, 0, 0, a}, {1024, 0, 0.5f, 1, 0, 1, 0, a},
-                              {1024, 768, 0.5f, 1, 0, 0, 1, a}, {0, 768, 0.5f, 1, 1, 1, 1, a}};
-    for (const auto& r : rows) p.vertices.insert(p.vertices.end(), r, r + 8);
+    const float rows[4][10] = {{0, 0, 0.5f, 1, 1, 0, 0, a, 0, 0}, {1024, 0, 0.5f, 1, 0, 1, 0, a, 16, 0},
+                               {1024, 768, 0.5f, 1, 0, 0, 1, a, 16, 12}, {0, 768, 0.5f, 1, 1, 1, 1, a, 0, 12}};
+    for (const auto& r : rows) p.vertices.insert(p.vertices.end(), r, r + 10);
     p.triangles = {0, 1, 2, 0, 2, 3};
 
     DrawCall d;
@@ -55,8 +82,15 @@ void fillBench(benchmark::State& st, FillPath path, bool blend) {
     v.memory = core::ResourceMemory::allocate(v.samplePitch);
     d.output.blend = blend;
     d.output.srcBlend = BlendFactor::SrcAlpha;
-    d.output.destBlend = BlendFactor::InvSrcAlpha;
+    d.output.destBlend = textured ? BlendFactor::One : BlendFactor::InvSrcAlpha;
     d.pixel.genericKernels = path == FillPath::Generic;
+    if (textured) {
+        s.texture = noiseTexture();
+        s.colorOp = s.alphaOp = TextureOp::Modulate;
+        s.colorArg[1].source = s.alphaArg[1].source = ArgSource::Texture;
+        s.colorArg[2].source = s.alphaArg[2].source = ArgSource::Diffuse;
+        s.sampler.magFilter = s.sampler.minFilter = TextureFilter::Linear;
+    }
 
     const raster::DrawInterpolation interpolation = raster::makeInterpolation(p.layout, d.raster);
     raster::SetupBuffer setup;
@@ -97,6 +131,8 @@ void BM_FillFusedAvx2(benchmark::State& st) { fillBench(st, FillPath::FusedAvx2,
 void BM_FillFusedSse2(benchmark::State& st) { fillBench(st, FillPath::FusedSse2, false); }
 void BM_FillBatches(benchmark::State& st) { fillBench(st, FillPath::Batches, false); }
 void BM_FillGeneric(benchmark::State& st) { fillBench(st, FillPath::Generic, false); }
+void BM_FillTexturedFusedAvx2(benchmark::State& st) { fillBench(st, FillPath::FusedAvx2, true, true); }
+void BM_FillTexturedBatches(benchmark::State& st) { fillBench(st, FillPath::Batches, true, true); }
 void BM_FillBlendFusedAvx512(benchmark::State& st) { fillBench(st, FillPath::FusedAvx512, true); }
 void BM_FillBlendFusedAvx2(benchmark::State& st) { fillBench(st, FillPath::FusedAvx2, true); }
 void BM_FillBlendFusedSse2(benchmark::State& st) { fillBench(st, FillPath::FusedSse2, true); }
@@ -112,6 +148,8 @@ BENCHMARK(BM_FillBlendFusedAvx2);
 BENCHMARK(BM_FillBlendFusedSse2);
 BENCHMARK(BM_FillBlendBatches);
 BENCHMARK(BM_FillBlendGeneric);
+BENCHMARK(BM_FillTexturedFusedAvx2);
+BENCHMARK(BM_FillTexturedBatches);
 
 }  // namespace
 }  // namespace d3d8cpu::pipeline

@@ -39,21 +39,30 @@ typedef double Doubles __attribute__((vector_size(8 * kLanes)));
 
 constexpr int32_t kColumns = kFusedMaxColumns + int32_t(kLanes);  // room for the last vector's overhang
 
-D3D8CPU_FUSED_INLINE Floats splat(float v) {
-    Floats r;
-    for (unsigned k = 0; k < kLanes; ++k) r[k] = v;
+// Broadcasts through the set1 intrinsics: GCC turned a lane loop into
+// sixteen masked inserts under AVX-512.
+template <class V, class Part, class T>
+D3D8CPU_FUSED_INLINE V repeat(Part (*set1)(T), T v) {
+    const Part part = set1(v);
+    V r;
+    for (unsigned k = 0; k < sizeof(V) / sizeof(Part); ++k) {
+        std::memcpy(reinterpret_cast<char*>(&r) + k * sizeof(Part), &part, sizeof(Part));
+    }
     return r;
 }
-D3D8CPU_FUSED_INLINE Ints splatI(int32_t v) {
-    Ints r;
-    for (unsigned k = 0; k < kLanes; ++k) r[k] = v;
-    return r;
-}
-D3D8CPU_FUSED_INLINE Doubles splatD(double v) {
-    Doubles r;
-    for (unsigned k = 0; k < kLanes; ++k) r[k] = v;
-    return r;
-}
+#if defined(__AVX512F__)
+D3D8CPU_FUSED_INLINE Floats splat(float v) { return repeat<Floats>(_mm512_set1_ps, v); }
+D3D8CPU_FUSED_INLINE Ints splatI(int32_t v) { return repeat<Ints>(_mm512_set1_epi32, v); }
+D3D8CPU_FUSED_INLINE Doubles splatD(double v) { return repeat<Doubles>(_mm512_set1_pd, v); }
+#elif defined(__AVX__)
+D3D8CPU_FUSED_INLINE Floats splat(float v) { return repeat<Floats>(_mm256_set1_ps, v); }
+D3D8CPU_FUSED_INLINE Ints splatI(int32_t v) { return repeat<Ints>(_mm256_set1_epi32, v); }
+D3D8CPU_FUSED_INLINE Doubles splatD(double v) { return repeat<Doubles>(_mm256_set1_pd, v); }
+#else
+D3D8CPU_FUSED_INLINE Floats splat(float v) { return repeat<Floats>(_mm_set1_ps, v); }
+D3D8CPU_FUSED_INLINE Ints splatI(int32_t v) { return repeat<Ints>(_mm_set1_epi32, v); }
+D3D8CPU_FUSED_INLINE Doubles splatD(double v) { return repeat<Doubles>(_mm_set1_pd, v); }
+#endif
 D3D8CPU_FUSED_INLINE Floats load(const float* p) {
     Floats r;
     std::memcpy(&r, p, sizeof r);
