@@ -1,10 +1,12 @@
-// The fused colour fill of a draw: untextured triangles whose pixel colour is
-// the interpolated diffuse colour, into an 8:8:8:8 target without stencil or
-// alpha test, with no depth test or LESS / LESSEQUAL on a 24-bit depth,
-// opaque or with one of the common blends. Chosen
+// The fused fill of a draw: triangles whose pixel colour is the interpolated
+// diffuse colour, or (textured) stage 0 MODULATE(TEXTURE, DIFFUSE) of one
+// A8R8G8B8 / X8R8G8B8 level without mipmapping, into an 8:8:8:8 target
+// without stencil or alpha test, with no depth test or (untextured) LESS /
+// LESSEQUAL on a 24-bit depth, opaque or with one of the common blends. Chosen
 // once per draw; read-only afterwards, so every tile worker may share it.
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "pipeline/draw_call.h"
@@ -29,11 +31,18 @@ public:
 
     // Draws the pixels of triangle `p` (planes at `planes`) inside `r` (one
     // tile, already inside the scissor), exactly those and with the colours
-    // the generic path gives them.
-    void triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
+    // the batch path gives them; false (nothing drawn) when the rectangle is
+    // too small to pay for the kernel's set-up: the batch path draws it.
+    bool triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
 
-    // The instruction set of the kernels: the widest the CPU has, unless a
-    // test asks for another with useIsa (false: the CPU lacks it).
+    // Rectangles of fewer pixels go to the batch path (measured on the
+    // geometry scene's triangles of a few pixels: the batch path is faster
+    // there; both give the same bits).
+    static constexpr int32_t kMinPixels = 64;
+
+    // The instruction set of the kernels: the widest the CPU has (textured:
+    // AVX2), unless a test asks for another with useIsa (false: the CPU or
+    // the build lacks it for this key).
     FusedIsa isa() const { return m_isa; }
     bool useIsa(FusedIsa isa);
 
@@ -42,15 +51,16 @@ private:
 
     FusedTarget m_target{};
     FusedKernelPair m_kernels{};
-    bool m_alpha = false;
-    FusedBlend m_blend = FusedBlend::Off;
-    FusedDepth m_depth = FusedDepth::None;
+    FusedKey m_key{};
     FusedIsa m_isa = FusedIsa::Sse2;
     SampleOffset m_offset{};
     // Attribute plane of diffuse r, g, b, a (relative to the first attribute
     // plane), or -1; flat channels read m_flatPlane's value, absent ones 1.
     int16_t m_smoothPlane[4] = {-1, -1, -1, -1};
     int16_t m_flatPlane[4] = {-1, -1, -1, -1};
+    int16_t m_uvPlane[2] = {-1, -1};  // textured: the planes of stage 0's u and v
+    // Keeps the sampled level alive as long as the draw (it is the draw's).
+    std::shared_ptr<const SampledTexture> m_texture;
 };
 
 }  // namespace d3d8cpu::pipeline::kernels
