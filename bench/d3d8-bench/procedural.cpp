@@ -70,8 +70,9 @@ Mesh<XyzDiffuseTex2, uint32_t> terrain() {
             const float x = -10.0f + 20.0f * float(i) / kQuads, z = -10.0f + 20.0f * float(j) / kQuads;
             const float y = 0.5f * std::sin(x) * std::cos(z);
             const uint32_t c = uint32_t(std::clamp(128.0f + 254.0f * y, 0.0f, 255.0f));  // truncated
-            m.vertices.push_back({x, y, z, 0xFF000000u | c << 16 | c << 8 | c, 4 * (x + 10) / 20, 4 * (z + 10) / 20,
-                                  (x + 10) / 20, (z + 10) / 20});
+            // SCENES.md: uv0 = 4 (x, z) / 20, uv1 = (x, z) / 20, negative half included
+            // (an offset of 10 would shift the noise texture by half its size).
+            m.vertices.push_back({x, y, z, 0xFF000000u | c << 16 | c << 8 | c, 4 * x / 20, 4 * z / 20, x / 20, z / 20});
         }
     }
     for (uint32_t j = 0; j < kQuads; ++j) {
