@@ -84,6 +84,44 @@ TEST(OutputFastPath, EveryFastKeyMatchesTheGenericKernel) {
     EXPECT_EQ(keys, 40);
 }
 
+// Partially covered quads test their depth as whole quads only where all
+// four pixels lie in the depth surface; on a 7x1 surface every quad has
+// pixels outside it (the last column, the second row), and the covered
+// lanes inside must still match the generic kernel (ASan catches a read
+// past the surface).
+TEST(OutputFastPath, PartialQuadsAtTheSurfaceEdgeMatchTheGenericKernel) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
+    for (const CompareFunc func : {CompareFunc::Less, CompareFunc::LessEqual}) {
+        OutputState fast;
+        fast.color = makeSurface(Format::X8R8G8B8, 7, 1, 0);
+        fast.depthStencil = makeSurface(Format::D24S8, 7, 1, 0);
+        randomize(fast.color, rng);
+        randomize(fast.depthStencil, rng);
+        fast.depthTest = true;
+        fast.depthFunc = func;
+        fast.depthWrite = true;
+        OutputState generic = fast;
+        generic.color = copyOf(fast.color);
+        generic.depthStencil = copyOf(fast.depthStencil);
+        const output::OutputStage fastStage(fast), genericStage(generic, true);
+        ASSERT_TRUE(fastStage.fastPath());
+        // Lanes in row 0 with x < 7: 0, 1, 4, 5, 8, 9, 12.
+        const uint32_t inside = 0x1333;
+        for (int round = 0; round < 50; ++round) {
+            const float c[4] = {unit(rng), unit(rng), unit(rng), unit(rng)};
+            Batches batch = uniformBatches(c, 0.5f, uint32_t(rng()) & inside);
+            for (unsigned i = 0; i < kBatchPixels; ++i) batch.samples.depth[0][i] = unit(rng);
+            fastStage.process(batch.pixels, batch.samples);
+            genericStage.process(batch.pixels, batch.samples);
+        }
+        EXPECT_EQ(std::memcmp(fast.color.memory->data(), generic.color.memory->data(), fast.color.memory->size()), 0);
+        EXPECT_EQ(std::memcmp(fast.depthStencil.memory->data(), generic.depthStencil.memory->data(),
+                              fast.depthStencil.memory->size()),
+                  0);
+    }
+}
+
 TEST(OutputFastPath, OtherStatesTakeTheGenericKernel) {
     OutputState s;
     s.color = makeSurface(Format::A8R8G8B8, 8, 2, 0);

@@ -12,6 +12,7 @@
 
 #include "pipeline/output/output_ops.h"
 #include "pipeline/output/output_stage.h"
+#include "pipeline/raster/bins.h"
 
 namespace d3d8cpu::pipeline::output {
 namespace {
@@ -104,16 +105,26 @@ inline __m128i quantizeDepth24x4(__m128 depth) {
     return _mm_unpacklo_epi64(low, high);
 }
 
-// The depth test and write of a fully covered quad (lanes TL, TR, BL, BR):
-// the compare on bits 31:8, the low byte kept. Returns the lanes that pass.
+// The depth test and write of a quad's covered lanes (`covered`, bit k for
+// lane TL, TR, BL, BR): the compare on bits 31:8, the low byte kept. Returns
+// the lanes that pass. All four pixels are read and written back (the
+// uncovered ones unchanged): the caller checks they lie in the surface, and
+// a quad (2x2 at even coordinates) never straddles two tiles, so no other
+// worker touches them.
+static_assert(raster::kTileSize % 2 == 0, "depthQuad writes whole quads: a quad must not straddle two tiles");
+
 template <FastDepth D>
-uint32_t depthQuad(uint8_t* top, uint32_t pitch, const float* depth) {
+uint32_t depthQuad(uint8_t* top, uint32_t pitch, const float* depth, uint32_t covered) {
     const __m128i stored = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(top)),
                                               _mm_loadl_epi64(reinterpret_cast<const __m128i*>(top + pitch)));
     const __m128i z = quantizeDepth24x4(_mm_loadu_ps(depth));
     const __m128i s = _mm_srli_epi32(stored, 8);
-    const __m128i pass = depthFunc<D>() == CompareFunc::Less ? _mm_cmpgt_epi32(s, z)
-                                                             : _mm_xor_si128(_mm_cmpgt_epi32(z, s), _mm_set1_epi32(-1));
+    const __m128i lane = _mm_setr_epi32(1, 2, 4, 8);
+    const __m128i mask = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(int32_t(covered)), lane), lane);
+    const __m128i pass =
+        _mm_and_si128(mask, depthFunc<D>() == CompareFunc::Less
+                                ? _mm_cmpgt_epi32(s, z)
+                                : _mm_xor_si128(_mm_cmpgt_epi32(z, s), _mm_set1_epi32(-1)));
     if constexpr (depthWrites<D>()) {
         const __m128i written = _mm_or_si128(_mm_and_si128(stored, _mm_set1_epi32(0xFF)), _mm_slli_epi32(z, 8));
         const __m128i out = _mm_or_si128(_mm_and_si128(pass, written), _mm_andnot_si128(pass, stored));
@@ -129,10 +140,11 @@ void fastOutput(const OutputContext& c, const PixelBatch& b, const SampleBatch& 
     if constexpr (D != FastDepth::None) {
         for (unsigned q = 0; q < kBatchQuads; ++q) {
             const uint32_t quad = lanes >> (4 * q) & 0xF;
-            if (quad == 0xF) {
-                // A whole quad: its two rows of two pixels at once.
+            if (quad == 0) continue;
+            if (quad == 0xF || (uint32_t(b.x[4 * q]) + 1 < c.depthWidth && uint32_t(b.y[4 * q]) + 1 < c.depthHeight)) {
+                // A quad inside the surface: its two rows of two pixels at once.
                 uint8_t* top = c.depth + size_t(b.y[4 * q]) * c.depthPitch + size_t(b.x[4 * q]) * 4;
-                const uint32_t pass = depthQuad<D>(top, c.depthPitch, samples.depth[0] + 4 * q);
+                const uint32_t pass = depthQuad<D>(top, c.depthPitch, samples.depth[0] + 4 * q, quad);
                 lanes &= ~((~pass & 0xFu) << (4 * q));
                 continue;
             }

@@ -51,6 +51,8 @@ OutputContext makeOutputContext(const OutputState& state) {
         c.fields = format::depthStencilFields(*state.depthStencil.format);
         c.depth = state.depthStencil.bits();
         c.depthPitch = state.depthStencil.pitch;
+        c.depthWidth = state.depthStencil.width;
+        c.depthHeight = state.depthStencil.height;
         c.depthSamplePitch = state.depthStencil.samplePitch;
         c.depthTest = state.depthTest;
         // D3D8 writes depth only while z-buffering is enabled.

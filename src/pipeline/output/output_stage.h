@@ -31,6 +31,7 @@ struct OutputContext {
 
     uint8_t* depth = nullptr;
     uint32_t depthPitch = 0;
+    uint32_t depthWidth = 0, depthHeight = 0;
     size_t depthSamplePitch = 0;
     format::DepthStencilFields fields{};
     bool depthTest = false, depthWrite = false, stencil = false;
