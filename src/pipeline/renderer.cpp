@@ -8,8 +8,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <new>
 #include <optional>
 #include <span>
+#include <utility>
 
 #include "pipeline/geometry.h"
 #include "pipeline/kernels/fused_fill.h"
@@ -38,6 +40,33 @@ int64_t boundsArea(const raster::SetupBuffer& setup, int64_t limit) {
     }
     return area;
 }
+
+// A tile rasteriser built on first use. std::optional would value-initialise,
+// that is zero, every part's batch memory (about 28 KB for kMaxParts parts)
+// once per draw and thread: a tenth of small_draws' time.
+class LazyRasterizer {
+public:
+    LazyRasterizer() {}
+    ~LazyRasterizer() {
+        if (m_built) m_value.~TileRasterizer();
+    }
+    LazyRasterizer(const LazyRasterizer&) = delete;
+    LazyRasterizer& operator=(const LazyRasterizer&) = delete;
+
+    explicit operator bool() const { return m_built; }
+    raster::TileRasterizer* operator->() { return &m_value; }
+    template <class... Args>
+    void emplace(Args&&... args) {
+        new (&m_value) raster::TileRasterizer(std::forward<Args>(args)...);
+        m_built = true;
+    }
+
+private:
+    union {
+        raster::TileRasterizer m_value;
+    };
+    bool m_built = false;
+};
 
 struct PixelStages {
     const PixelShading* shading;
@@ -69,7 +98,7 @@ struct Renderer::TileWork {
     // (all the mutable state of a tile, one per part), so a tile is one
     // thread's at a time.
     void operator()(unsigned) {
-        std::optional<raster::TileRasterizer> rasterizers[kMaxParts];
+        LazyRasterizer rasterizers[kMaxParts];
         for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < tiles.size();) {
             const uint32_t tile = tiles[i];
             const PixelRect rect = parts[0].bins.tileRect(tile);
