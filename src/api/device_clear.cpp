@@ -8,6 +8,7 @@
 #include "api/multisample.h"
 #include "api/device.h"
 #include "api/surface.h"
+#include "pipeline/scene/draw_queue.h"
 #include "format/convert_rect.h"
 #include "format/depth_stencil.h"
 
@@ -81,16 +82,29 @@ HRESULT Device::Clear(DWORD rect_count, const D3DRECT* rects, DWORD flags, D3DCO
         r.x1 = std::min(r.x1, area.x1);
         r.y1 = std::min(r.y1, area.y1);
         if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
-        // Multisampled surfaces: every sample plane (api/multisample.h).
-        for (uint32_t plane = 0; clearTarget && plane < colourPlanes; ++plane) {
-            format::Surface p = colour;
-            p.bits += size_t(plane) * colour.pitch * height;
-            format::fillRect(p, format::Rect{r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0}, color);
-        }
-        for (uint32_t plane = 0; (clearDepth || clearStencil) && plane < depthPlanes; ++plane) {
-            FillTarget p = depthTarget;
-            p.bits += size_t(plane) * depthTarget.pitch * depth->desc().Height;
-            fillRect(p, r.x0, r.y0, r.x1, r.y1, depthPixel, keep);
+        // Rows y0 + first .. y0 + end; every pixel is written once whatever
+        // the bands, so the bits do not depend on the thread count.
+        auto fillRows = [&](uint32_t first, uint32_t end) {
+            const uint32_t y0 = r.y0 + first;
+            const uint32_t y1 = r.y0 + end;
+            // Multisampled surfaces: every sample plane (api/multisample.h).
+            for (uint32_t plane = 0; clearTarget && plane < colourPlanes; ++plane) {
+                format::Surface p = colour;
+                p.bits += size_t(plane) * colour.pitch * height;
+                format::fillRect(p, format::Rect{r.x0, y0, r.x1 - r.x0, y1 - y0}, color);
+            }
+            for (uint32_t plane = 0; (clearDepth || clearStencil) && plane < depthPlanes; ++plane) {
+                FillTarget p = depthTarget;
+                p.bits += size_t(plane) * depthTarget.pitch * depth->desc().Height;
+                fillRect(p, r.x0, y0, r.x1, y1, depthPixel, keep);
+            }
+        };
+        using FillRows = decltype(fillRows);
+        auto run = [](void* context, uint32_t first, uint32_t end) { (*static_cast<FillRows*>(context))(first, end); };
+        if (m_renderer) {
+            m_renderer->forEachBand(r.y1 - r.y0, run, &fillRows);  // the targets' rows on every thread
+        } else {
+            fillRows(0, r.y1 - r.y0);
         }
     };
 

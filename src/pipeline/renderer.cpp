@@ -123,6 +123,22 @@ Renderer::Renderer(const RendererOptions& options) : m_reference(options.referen
     m_parts.resize(std::min(threads, kMaxParts));
 }
 
+void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_t), void* context) {
+    // Below this many rows one thread does it: a wake-up costs more.
+    constexpr uint32_t kMinParallelRows = 64;
+    if (!m_pool || count < kMinParallelRows) {
+        rows(context, 0, count);
+        return;
+    }
+    const unsigned bands = m_pool->participants();
+    auto band = [&](unsigned b) {
+        const uint32_t first = uint32_t(uint64_t(count) * b / bands);
+        const uint32_t end = uint32_t(uint64_t(count) * (b + 1) / bands);
+        if (first < end) rows(context, first, end);
+    };
+    m_pool->run(band);
+}
+
 DrawOutcome Renderer::draw(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};

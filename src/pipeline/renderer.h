@@ -41,6 +41,11 @@ public:
 
     DrawOutcome draw(const DrawCall& draw);
 
+    // Calls rows(context, first, end) over bands that partition [0, count),
+    // one band per participant, on the pool when there is one and the work
+    // is big enough (Clear's rows). Must not run while a draw renders.
+    void forEachBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context);
+
 private:
     // A big draw's primitives are set up and binned in up to kMaxParts parts,
     // each by one thread.

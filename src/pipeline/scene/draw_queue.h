@@ -64,6 +64,12 @@ public:
     // Waits until every submitted draw is rendered and returns their effect
     // on the clip status since the last finish().
     ClipStatusChange finish();
+    // Work on the API thread spread over the renderer's threads (Renderer::
+    // forEachBand); only after finish() and before the next acquire(), when
+    // no draw renders.
+    void forEachBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context) {
+        m_renderer.forEachBand(count, rows, context);
+    }
 
 private:
     void renderLoop();
