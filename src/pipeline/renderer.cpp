@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <new>
 #include <optional>
 #include <span>
+#include <type_traits>
 #include <utility>
 
 #include "pipeline/geometry.h"
@@ -123,6 +125,21 @@ Renderer::Renderer(const RendererOptions& options) : m_reference(options.referen
     m_parts.resize(std::min(threads, kMaxParts));
 }
 
+const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& layout, const RasterState& state) {
+    auto& cache = m_interpolation;
+    // VertexLayout is bytes only (no padding), so memcmp compares its values.
+    static_assert(std::has_unique_object_representations_v<VertexLayout>);
+    if (!cache.valid || std::memcmp(&cache.layout, &layout, sizeof layout) != 0 ||
+        cache.flatShading != state.flatShading || cache.pointSprite != state.pointSprite) {
+        cache.value = raster::makeInterpolation(layout, state);
+        cache.layout = layout;
+        cache.flatShading = state.flatShading;
+        cache.pointSprite = state.pointSprite;
+        cache.valid = true;
+    }
+    return cache.value;
+}
+
 void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_t), void* context) {
     // Below this many rows one thread does it: a wake-up costs more.
     constexpr uint32_t kMinParallelRows = 64;
@@ -145,7 +162,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
 
     processGeometry(draw, m_primitives, m_geometry, m_pool.get());  // vertex and primitive stages
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
-    const raster::DrawInterpolation interpolation = raster::makeInterpolation(m_primitives.layout, draw.raster);
+    const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
     const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;  // D3DRS_WRAPn
 
     // Set-up and binning, in parts for big draws (part p by participant p).

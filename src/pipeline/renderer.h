@@ -11,6 +11,7 @@
 #include "pipeline/draw_call.h"
 #include "pipeline/geometry.h"
 #include "pipeline/raster/bins.h"
+#include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
 #include "pipeline/screen_primitives.h"
 
@@ -56,6 +57,11 @@ private:
     };
     struct TileWork;
 
+    // The draw's interpolation layout, rebuilt only when what it depends on
+    // (the vertex layout, flat shading, point sprites) changed since the
+    // last draw: runs of small draws share it.
+    const raster::DrawInterpolation& interpolationFor(const VertexLayout& layout, const RasterState& state);
+
     const bool m_reference;
     std::unique_ptr<core::WorkerPool> m_pool;  // null with one thread
     // Per-draw working memory, kept from draw to draw.
@@ -64,6 +70,13 @@ private:
     std::vector<Part> m_parts;           // min(threads, kMaxParts)
     std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
     std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
+    struct {
+        bool valid = false;
+        VertexLayout layout;
+        bool flatShading = false;
+        bool pointSprite = false;
+        raster::DrawInterpolation value;
+    } m_interpolation;
 };
 
 }  // namespace d3d8cpu::pipeline
