@@ -110,7 +110,7 @@ struct Renderer::TileWork {
                 if (!rasterizers[p]) {
                     rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster,
                                            raster::BatchSink{&shadeAndOutput, &stages});
-                    raster::fillBatchDefaults(layout, draw.raster.pointSprite, rasterizers[p]->batch());
+                    rasterizers[p]->deferBatchDefaults(layout, draw.raster.pointSprite);
                     if (fused) rasterizers[p]->setFusedFill(fused);
                 }
                 rasterizers[p]->renderTile(rect, primitives);

@@ -139,6 +139,10 @@ void TileRasterizer::renderTile(const PixelRect& tile, std::span<const uint32_t>
         if (m_fused && p.kind == PrimitiveKind::Triangle && m_fused->triangle(p, &m_setup.planes[p.planes], r)) {
             continue;
         }
+        if (m_defaultsLayout) {
+            fillBatchDefaults(*m_defaultsLayout, m_defaultsPointSprites, m_batch);
+            m_defaultsLayout = nullptr;
+        }
         m_primitive = &p;
         m_layout = p.kind == PrimitiveKind::Rectangle ? &m_interpolation.points : &m_interpolation.polygons;
         switch (p.kind) {

@@ -38,6 +38,13 @@ public:
     // every worker) instead of the batches, unless it declines one (small
     // ones); null: the batch path.
     void setFusedFill(const kernels::FusedFill* fused) { m_fused = fused; }
+    // fillBatchDefaults(layout, pointSprites, batch()) before the first
+    // primitive that takes the batch path, not at all when the fused fill
+    // takes every one (`layout` must outlive the rendering).
+    void deferBatchDefaults(const VertexLayout& layout, bool pointSprites) {
+        m_defaultsLayout = &layout;
+        m_defaultsPointSprites = pointSprites;
+    }
 
     void renderTile(const PixelRect& tile, std::span<const uint32_t> primitives);
 
@@ -62,6 +69,8 @@ private:
     const RasterState& m_state;
     BatchSink m_sink;
     const kernels::FusedFill* m_fused = nullptr;
+    const VertexLayout* m_defaultsLayout = nullptr;  // batch defaults still to fill
+    bool m_defaultsPointSprites = false;
 
     const PrimitiveSetup* m_primitive = nullptr;
     const InterpolationLayout* m_layout = nullptr;
