@@ -10,6 +10,7 @@
 #include <emmintrin.h>
 
 #include <cstring>
+#include <new>
 
 namespace d3d8cpu::pipeline {
 
@@ -45,7 +46,7 @@ PixelShading::PixelShading(const PixelState& state) : m_state(state) {
     for (unsigned s = 0; s < kMaxTextureStages; ++s) {
         const TextureStage& stage = state.stages[s];
         if (stage.colorOp == TextureOp::Disable) break;
-        StagePlan& p = m_plans[s];
+        StagePlan& p = *new (&m_plans[s].plan) StagePlan;
         p.colorOp = stage.colorOp;
         p.alphaOp = stage.alphaOp;
         p.bump = stage.colorOp == TextureOp::BumpEnvMap || stage.colorOp == TextureOp::BumpEnvMapLuminance;
@@ -74,7 +75,7 @@ PixelShading::PixelShading(const PixelState& state) : m_state(state) {
                            stage.texture->levelCount > 0;
         // The next stage of a PREMODULATE or bump stage samples too.
         const bool sampledForPrevious =
-            s > 0 && (m_plans[s - 1].bump || m_plans[s - 1].colorOp == TextureOp::PreModulate);
+            s > 0 && (m_plans[s - 1].plan.bump || m_plans[s - 1].plan.colorOp == TextureOp::PreModulate);
         p.samples = bound && (textureRead || sampledForPrevious);
         if (p.samples) {
             p.binding = makeSamplerBinding(stage);
@@ -110,7 +111,7 @@ void PixelShading::shade(PixelBatch& batch) const {
 
     bool perturbPending = false, luminancePending = false, preModulatePending = false;
     for (unsigned s = 0; s < m_stageCount; ++s) {
-        const StagePlan& p = m_plans[s];
+        const StagePlan& p = m_plans[s].plan;
         const LaneArray* tex = kNoTexture.value;
         if (p.samples) {
             const LaneArray* stageCoords = batch.texCoord[s];

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <type_traits>
 
 #include "pipeline/pixel/fog_blend.h"
 #include "pipeline/pixel/pixel_batch.h"
@@ -49,7 +50,15 @@ private:
     };
 
     const PixelState& m_state;
-    std::array<StagePlan, kMaxTextureStages> m_plans{};
+    // Built for the stages before the first DISABLE only: a plan holds a
+    // SamplerBinding of several hundred bytes, and zeroing all eight per
+    // draw was most of the constructor's time (small_draws).
+    union PlanSlot {
+        PlanSlot() {}
+        StagePlan plan;
+    };
+    static_assert(std::is_trivially_destructible_v<StagePlan>);
+    std::array<PlanSlot, kMaxTextureStages> m_plans;
     unsigned m_stageCount = 0;  // stages before the first COLOROP DISABLE
     bool m_usesTemp = false;         // a stage reads or writes TEMP
     bool m_usesPreModulate = false;  // a stage is PREMODULATE
