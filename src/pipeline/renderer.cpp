@@ -8,8 +8,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
+#include <new>
 #include <optional>
 #include <span>
+#include <type_traits>
+#include <utility>
 
 #include "pipeline/geometry.h"
 #include "pipeline/kernels/fused_fill.h"
@@ -38,6 +42,33 @@ int64_t boundsArea(const raster::SetupBuffer& setup, int64_t limit) {
     }
     return area;
 }
+
+// A tile rasteriser built on first use. std::optional would value-initialise,
+// that is zero, every part's batch memory (about 28 KB for kMaxParts parts)
+// once per draw and thread: a tenth of small_draws' time.
+class LazyRasterizer {
+public:
+    LazyRasterizer() {}
+    ~LazyRasterizer() {
+        if (m_built) m_value.~TileRasterizer();
+    }
+    LazyRasterizer(const LazyRasterizer&) = delete;
+    LazyRasterizer& operator=(const LazyRasterizer&) = delete;
+
+    explicit operator bool() const { return m_built; }
+    raster::TileRasterizer* operator->() { return &m_value; }
+    template <class... Args>
+    void emplace(Args&&... args) {
+        new (&m_value) raster::TileRasterizer(std::forward<Args>(args)...);
+        m_built = true;
+    }
+
+private:
+    union {
+        raster::TileRasterizer m_value;
+    };
+    bool m_built = false;
+};
 
 struct PixelStages {
     const PixelShading* shading;
@@ -69,7 +100,7 @@ struct Renderer::TileWork {
     // (all the mutable state of a tile, one per part), so a tile is one
     // thread's at a time.
     void operator()(unsigned) {
-        std::optional<raster::TileRasterizer> rasterizers[kMaxParts];
+        LazyRasterizer rasterizers[kMaxParts];
         for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < tiles.size();) {
             const uint32_t tile = tiles[i];
             const PixelRect rect = parts[0].bins.tileRect(tile);
@@ -79,7 +110,7 @@ struct Renderer::TileWork {
                 if (!rasterizers[p]) {
                     rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster,
                                            raster::BatchSink{&shadeAndOutput, &stages});
-                    raster::fillBatchDefaults(layout, draw.raster.pointSprite, rasterizers[p]->batch());
+                    rasterizers[p]->deferBatchDefaults(layout, draw.raster.pointSprite);
                     if (fused) rasterizers[p]->setFusedFill(fused);
                 }
                 rasterizers[p]->renderTile(rect, primitives);
@@ -94,13 +125,44 @@ Renderer::Renderer(const RendererOptions& options) : m_reference(options.referen
     m_parts.resize(std::min(threads, kMaxParts));
 }
 
+const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& layout, const RasterState& state) {
+    auto& cache = m_interpolation;
+    // VertexLayout is bytes only (no padding), so memcmp compares its values.
+    static_assert(std::has_unique_object_representations_v<VertexLayout>);
+    if (!cache.valid || std::memcmp(&cache.layout, &layout, sizeof layout) != 0 ||
+        cache.flatShading != state.flatShading || cache.pointSprite != state.pointSprite) {
+        cache.value = raster::makeInterpolation(layout, state);
+        cache.layout = layout;
+        cache.flatShading = state.flatShading;
+        cache.pointSprite = state.pointSprite;
+        cache.valid = true;
+    }
+    return cache.value;
+}
+
+void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_t), void* context) {
+    // Below this many rows one thread does it: a wake-up costs more.
+    constexpr uint32_t kMinParallelRows = 64;
+    if (!m_pool || count < kMinParallelRows) {
+        rows(context, 0, count);
+        return;
+    }
+    const unsigned bands = m_pool->participants();
+    auto band = [&](unsigned b) {
+        const uint32_t first = uint32_t(uint64_t(count) * b / bands);
+        const uint32_t end = uint32_t(uint64_t(count) * (b + 1) / bands);
+        if (first < end) rows(context, first, end);
+    };
+    m_pool->run(band);
+}
+
 DrawOutcome Renderer::draw(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};
 
     processGeometry(draw, m_primitives, m_geometry, m_pool.get());  // vertex and primitive stages
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
-    const raster::DrawInterpolation interpolation = raster::makeInterpolation(m_primitives.layout, draw.raster);
+    const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
     const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;  // D3DRS_WRAPn
 
     // Set-up and binning, in parts for big draws (part p by participant p).

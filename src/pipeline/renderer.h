@@ -11,6 +11,7 @@
 #include "pipeline/draw_call.h"
 #include "pipeline/geometry.h"
 #include "pipeline/raster/bins.h"
+#include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
 #include "pipeline/screen_primitives.h"
 
@@ -41,6 +42,11 @@ public:
 
     DrawOutcome draw(const DrawCall& draw);
 
+    // Calls rows(context, first, end) over bands that partition [0, count),
+    // one band per participant, on the pool when there is one and the work
+    // is big enough (Clear's rows). Must not run while a draw renders.
+    void forEachBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context);
+
 private:
     // A big draw's primitives are set up and binned in up to kMaxParts parts,
     // each by one thread.
@@ -51,6 +57,11 @@ private:
     };
     struct TileWork;
 
+    // The draw's interpolation layout, rebuilt only when what it depends on
+    // (the vertex layout, flat shading, point sprites) changed since the
+    // last draw: runs of small draws share it.
+    const raster::DrawInterpolation& interpolationFor(const VertexLayout& layout, const RasterState& state);
+
     const bool m_reference;
     std::unique_ptr<core::WorkerPool> m_pool;  // null with one thread
     // Per-draw working memory, kept from draw to draw.
@@ -59,6 +70,13 @@ private:
     std::vector<Part> m_parts;           // min(threads, kMaxParts)
     std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
     std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
+    struct {
+        bool valid = false;
+        VertexLayout layout;
+        bool flatShading = false;
+        bool pointSprite = false;
+        raster::DrawInterpolation value;
+    } m_interpolation;
 };
 
 }  // namespace d3d8cpu::pipeline
