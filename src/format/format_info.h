@@ -106,6 +106,11 @@ const char* formatName(uint32_t formatCode);
 // The mask of the bits of `channel` in the pixel integer, 0 if the format has none.
 uint32_t channelMask(const FormatInfo& info, Channel channel);
 
+// Whether pixels are 32-bit integers with red, green and blue in bits 16-23,
+// 8-15 and 0-7 (A8R8G8B8, X8R8G8B8): the layout the fast kernels write.
+// `hasAlpha` says whether bits 24-31 hold alpha (else they are unused).
+bool isArgb8888(const FormatInfo& info, bool& hasAlpha);
+
 inline bool isBlockCompressed(const FormatInfo& info) { return info.kind == FormatKind::BlockCompressed; }
 inline bool isDepthFormat(const FormatInfo& info) {
     return info.kind == FormatKind::Depth || info.kind == FormatKind::DepthStencil;

@@ -273,4 +273,14 @@ uint32_t channelMask(const FormatInfo& info, Channel channel) {
     return mask;
 }
 
+bool isArgb8888(const FormatInfo& info, bool& hasAlpha) {
+    if (info.blockBytes != 4 || channelMask(info, Channel::Red) != 0x00FF0000u ||
+        channelMask(info, Channel::Green) != 0x0000FF00u || channelMask(info, Channel::Blue) != 0x000000FFu) {
+        return false;
+    }
+    const uint32_t alpha = channelMask(info, Channel::Alpha);
+    hasAlpha = alpha == 0xFF000000u;
+    return hasAlpha || alpha == 0;
+}
+
 }  // namespace d3d8cpu::format

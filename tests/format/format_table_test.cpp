@@ -232,5 +232,19 @@ TEST(FormatTable, AlphaPresence) {
     }
 }
 
+// The 8888 layout of the fast kernels: red, green, blue in bits 16-23, 8-15,
+// 0-7 of a 32-bit pixel (D3DFMT_A8R8G8B8 / X8R8G8B8 in the SDK's
+// documentation), alpha in 24-31 or unused; nothing else qualifies.
+TEST(FormatTable, Argb8888LayoutIsRecognised) {
+    bool hasAlpha = false;
+    EXPECT_TRUE(isArgb8888(*findFormat(Format::A8R8G8B8), hasAlpha));
+    EXPECT_TRUE(hasAlpha);
+    EXPECT_TRUE(isArgb8888(*findFormat(Format::X8R8G8B8), hasAlpha));
+    EXPECT_FALSE(hasAlpha);
+    for (Format f : {Format::R8G8B8, Format::R5G6B5, Format::A2B10G10R10, Format::A8, Format::Q8W8V8U8,
+                     Format::D24S8, Format::DXT1})
+        EXPECT_FALSE(isArgb8888(*findFormat(f), hasAlpha)) << findFormat(f)->name;
+}
+
 }  // namespace
 }  // namespace d3d8cpu::format

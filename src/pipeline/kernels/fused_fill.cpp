@@ -39,18 +39,6 @@ bool shadesDiffuse(const PixelState& pixel) {
     return true;
 }
 
-bool isArgb8888(const format::FormatInfo& info, bool& hasAlpha) {
-    using format::Channel;
-    if (info.blockBytes != 4 || format::channelMask(info, Channel::Red) != 0x00FF0000u ||
-        format::channelMask(info, Channel::Green) != 0x0000FF00u ||
-        format::channelMask(info, Channel::Blue) != 0x000000FFu) {
-        return false;
-    }
-    const uint32_t alpha = format::channelMask(info, Channel::Alpha);
-    hasAlpha = alpha == 0xFF000000u;
-    return hasAlpha || alpha == 0;
-}
-
 bool blendKey(const OutputState& st, FusedBlend& blend) {
     blend = FusedBlend::Off;
     if (!st.blend) return true;
@@ -205,7 +193,7 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
     if (!st.color || st.color.samples != 1) return std::nullopt;
     const output::OutputContext c = output::makeOutputContext(st);
     bool hasAlpha = false;
-    if (st.alphaTest || c.stencil || c.colorWriteBits != c.colorPixelBits || !isArgb8888(*c.colorFormat, hasAlpha)) {
+    if (st.alphaTest || c.stencil || c.colorWriteBits != c.colorPixelBits || !format::isArgb8888(*c.colorFormat, hasAlpha)) {
         return std::nullopt;
     }
     for (const float scale : c.ditherScale) {

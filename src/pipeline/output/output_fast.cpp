@@ -218,25 +218,13 @@ OutputKernel byDepth(FastDepth depth, FastBlend blend) {
     return nullptr;
 }
 
-bool isArgb8888(const format::FormatInfo& info, bool& hasAlpha) {
-    using format::Channel;
-    if (info.blockBytes != 4 || format::channelMask(info, Channel::Red) != 0x00FF0000u ||
-        format::channelMask(info, Channel::Green) != 0x0000FF00u ||
-        format::channelMask(info, Channel::Blue) != 0x000000FFu) {
-        return false;
-    }
-    const uint32_t alpha = format::channelMask(info, Channel::Alpha);
-    hasAlpha = alpha == 0xFF000000u;
-    return hasAlpha || alpha == 0;
-}
-
 }  // namespace
 
 OutputKernel fastOutputKernel(const OutputContext& c) {
     const OutputState& st = *c.state;
     bool hasAlpha = false;
     if (c.samples != 1 || st.alphaTest || c.stencil || c.colorWriteBits != c.colorPixelBits ||
-        !isArgb8888(*c.colorFormat, hasAlpha)) {
+        !format::isArgb8888(*c.colorFormat, hasAlpha)) {
         return nullptr;
     }
     for (const float scale : c.ditherScale) {
