@@ -252,6 +252,11 @@ public:
     const PALETTEENTRY* paletteEntries(UINT palette) const;
 
 private:
+    // CreateRenderTarget / CreateDepthStencilSurface: D3DERR_NOTAVAILABLE
+    // (and *ppSurface NULL) when `format` cannot have `samples` samples here
+    // (device_resources.cpp).
+    HRESULT checkSurfaceSamples(const char* method, D3DFORMAT format, D3DMULTISAMPLE_TYPE samples,
+                                IDirect3DSurface8** ppSurface);
     // Hands a validated draw to the pipeline (device_draw_submit.cpp): freezes
     // the state it needs and renders it.
     HRESULT submitDraw(const DrawRequest& request);

@@ -135,6 +135,17 @@ D3DSURFACE_DESC surfaceDesc(D3DFORMAT format, DWORD usage, D3DPOOL pool, D3DMULT
 
 }  // namespace
 
+HRESULT Device::checkSurfaceSamples(const char* method, D3DFORMAT format, D3DMULTISAMPLE_TYPE samples,
+                                    IDirect3DSurface8** ppSurface) {
+    if (samples == D3DMULTISAMPLE_NONE) return D3D_OK;
+    if (SUCCEEDED(m_direct3d.CheckDeviceMultiSampleType(m_creation.AdapterOrdinal, m_creation.DeviceType, format,
+                                                        m_swapChain->parameters().Windowed, samples)))
+        return D3D_OK;
+    *ppSurface = nullptr;
+    return failWith(D3DERR_NOTAVAILABLE, "%s: %u samples of %s are not supported", method, unsigned(samples),
+                    format::formatName(uint32_t(format)));
+}
+
 HRESULT Device::CreateRenderTarget(UINT Width, UINT Height, D3DFORMAT Format, D3DMULTISAMPLE_TYPE MultiSample, BOOL Lockable, IDirect3DSurface8** ppSurface) {
     auto guard = lock();
     static constexpr const char* kMethod = "CreateRenderTarget";
@@ -144,13 +155,7 @@ HRESULT Device::CreateRenderTarget(UINT Width, UINT Height, D3DFORMAT Format, D3
         if (rules.clearOutput) *ppSurface = nullptr;
         return rules.hr;
     }
-    if (MultiSample != D3DMULTISAMPLE_NONE &&
-        FAILED(m_direct3d.CheckDeviceMultiSampleType(m_creation.AdapterOrdinal, m_creation.DeviceType, Format,
-                                                     m_swapChain->parameters().Windowed, MultiSample))) {
-        *ppSurface = nullptr;
-        return failWith(D3DERR_NOTAVAILABLE, "%s: %u samples of %s are not supported", kMethod, unsigned(MultiSample),
-                        format::formatName(uint32_t(Format)));
-    }
+    if (const HRESULT hr = checkSurfaceSamples(kMethod, Format, MultiSample, ppSurface); FAILED(hr)) return hr;
     Surface* surface = nullptr;
     const HRESULT hr = Surface::create(kMethod, *this, RefPolicy::Standalone, SurfaceKind::RenderTarget,
                                        surfaceDesc(Format, D3DUSAGE_RENDERTARGET, D3DPOOL_DEFAULT, MultiSample, Width,
@@ -169,13 +174,7 @@ HRESULT Device::CreateDepthStencilSurface(UINT Width, UINT Height, D3DFORMAT For
         if (rules.clearOutput) *ppSurface = nullptr;
         return rules.hr;
     }
-    if (MultiSample != D3DMULTISAMPLE_NONE &&
-        FAILED(m_direct3d.CheckDeviceMultiSampleType(m_creation.AdapterOrdinal, m_creation.DeviceType, Format,
-                                                     m_swapChain->parameters().Windowed, MultiSample))) {
-        *ppSurface = nullptr;
-        return failWith(D3DERR_NOTAVAILABLE, "%s: %u samples of %s are not supported", kMethod, unsigned(MultiSample),
-                        format::formatName(uint32_t(Format)));
-    }
+    if (const HRESULT hr = checkSurfaceSamples(kMethod, Format, MultiSample, ppSurface); FAILED(hr)) return hr;
     const format::FormatInfo& info = *format::findFormat(uint32_t(Format));
     Surface* surface = nullptr;
     const HRESULT hr = Surface::create(kMethod, *this, RefPolicy::Standalone, SurfaceKind::DepthStencil,
