@@ -4,6 +4,7 @@
 set_source_files_properties(vertex/tnl_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 set_source_files_properties(pixel/sampler_fast_argb8_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 set_source_files_properties(kernels/fused_fill_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+set_source_files_properties(kernels/fused_quads_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 set_source_files_properties(raster/batch_interpolator_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
 set_source_files_properties(kernels/fused_fill_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx512dq")

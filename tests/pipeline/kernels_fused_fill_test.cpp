@@ -12,169 +12,14 @@
 #include <random>
 #include <vector>
 
-#include "output_test_support.h"
-#include "pixel_test_support.h"
-#include "pipeline/draw_call.h"
-#include "pipeline/kernels/fused_fill.h"
-#include "pipeline/pixel/pixel_shading.h"
-#include "raster_test_support.h"
+#include "fused_test_support.h"
 
 namespace d3d8cpu::pipeline::test {
 namespace {
 
 using format::Format;
 using kernels::FusedFill;
-
-constexpr int32_t kWidth = 150, kHeight = 133;  // partial tiles at the right and bottom
-
-DrawCall diffuseDraw(Format color, bool blend, BlendFactor src, BlendFactor dst) {
-    DrawCall d;
-    d.raster = rasterState(kWidth, kHeight);
-    d.raster.needsDepth = false;
-    TextureStage& s = d.pixel.stages[0];
-    s.colorOp = TextureOp::SelectArg1;
-    s.colorArg[1].source = ArgSource::Diffuse;
-    s.alphaOp = TextureOp::SelectArg1;
-    s.alphaArg[1].source = ArgSource::Diffuse;
-    d.output.color = makeSurface(color, kWidth, kHeight, 0);
-    d.output.blend = blend;
-    d.output.srcBlend = src;
-    d.output.destBlend = dst;
-    return d;
-}
-
-// Random triangles: most inside the target, some far beyond it, some thin;
-// with `uv`, texture coordinates of set 0 in [-1.5, 2.5].
-ScreenPrimitives randomTriangles(uint32_t seed, bool perspective, bool withDiffuse, bool uv = false) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> pos(-20.0f, float(kWidth) + 20.0f), far(-400.0f, 600.0f);
-    std::uniform_real_distribution<float> color(-0.25f, 1.25f), rhw(0.1f, 3.0f), z(-0.1f, 1.1f), coord(-1.5f, 2.5f);
-    ScreenPrimitives p;
-    if (withDiffuse) p.layout.diffuse = p.layout.add(4);
-    if (uv) {
-        p.layout.texCoord[0] = p.layout.add(2);
-        p.layout.texCoordSize[0] = 2;
-    }
-    for (int t = 0; t < 60; ++t) {
-        for (int v = 0; v < 3; ++v) {
-            const bool big = t % 7 == 0;
-            std::vector<float> row = {big ? far(rng) : pos(rng), big ? far(rng) : pos(rng), z(rng),
-                                      perspective ? rhw(rng) : 1.0f};
-            if (withDiffuse) {
-                for (int c = 0; c < 4; ++c) row.push_back(color(rng));
-            }
-            if (uv) {
-                row.push_back(coord(rng));
-                row.push_back(coord(rng));
-            }
-            const uint32_t i = p.vertexCount();
-            p.vertices.insert(p.vertices.end(), row.begin(), row.end());
-            p.triangles.push_back(i);
-        }
-    }
-    return p;
-}
-
-void fillRandom(const RenderTargetView& v, uint32_t seed) {
-    std::mt19937 rng(seed);
-    for (int32_t y = 0; y < kHeight; ++y) {
-        for (int32_t x = 0; x < kWidth; ++x) {
-            const uint32_t raw = rng();
-            std::memcpy(v.bits() + size_t(y) * v.pitch + size_t(x) * 4, &raw, 4);
-        }
-    }
-}
-
-enum class Path { Generic, FusedSse2, FusedAvx2, FusedAvx512 };
-
-void render(const ScreenPrimitives& primitives, const DrawCall& draw, Path path) {
-    const raster::DrawInterpolation interpolation = raster::makeInterpolation(primitives.layout, draw.raster);
-    raster::SetupBuffer setup;
-    raster::setupPrimitives(primitives, draw.raster, interpolation, setup);
-    raster::Bins bins;
-    bins.build(setup, uint32_t(kWidth), uint32_t(kHeight), 1);
-
-    const PixelShading shading(draw.pixel);
-    const output::OutputStage output(draw.output, true);
-    struct Stages {
-        const PixelShading* shading;
-        const output::OutputStage* output;
-    } stages{&shading, &output};
-    auto consume = [](void* c, PixelBatch& batch, SampleBatch& samples) {
-        const Stages& s = *static_cast<const Stages*>(c);
-        s.shading->shade(batch);
-        s.output->process(batch, samples);
-    };
-    raster::TileRasterizer tiles(setup, interpolation, draw.raster, raster::BatchSink{consume, &stages});
-    raster::fillBatchDefaults(primitives.layout, false, tiles.batch());
-    std::optional<FusedFill> fused;
-    if (path != Path::Generic) {
-        fused = FusedFill::choose(draw, interpolation, false);
-        ASSERT_TRUE(fused.has_value());
-        const kernels::FusedIsa isa = path == Path::FusedSse2   ? kernels::FusedIsa::Sse2
-                                      : path == Path::FusedAvx2 ? kernels::FusedIsa::Avx2
-                                                                : kernels::FusedIsa::Avx512;
-        ASSERT_TRUE(fused->useIsa(isa));
-        tiles.setFusedFill(&*fused);
-    }
-    for (uint32_t t = 0; t < bins.tileCount(); ++t) {
-        if (!bins.primitives(t).empty()) tiles.renderTile(bins.tileRect(t), bins.primitives(t));
-    }
-}
-
-// The fused builds this CPU runs (SSE2 always).
-std::vector<Path> supportedPaths() {
-    std::vector<Path> paths = {Path::FusedSse2};
-    if (kernels::cpuSupports(kernels::FusedIsa::Avx2)) paths.push_back(Path::FusedAvx2);
-    if (kernels::cpuSupports(kernels::FusedIsa::Avx512)) paths.push_back(Path::FusedAvx512);
-    return paths;
-}
-
-struct Key {
-    Format format;
-    bool blend;
-    BlendFactor src, dst;
-};
-
-const Key kKeys[] = {
-    {Format::X8R8G8B8, false, BlendFactor::One, BlendFactor::Zero},
-    {Format::A8R8G8B8, false, BlendFactor::One, BlendFactor::Zero},
-    {Format::X8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::InvSrcAlpha},
-    {Format::A8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::InvSrcAlpha},
-    {Format::X8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::One},
-    {Format::A8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::One},
-    {Format::X8R8G8B8, true, BlendFactor::One, BlendFactor::One},
-    {Format::A8R8G8B8, true, BlendFactor::One, BlendFactor::One},
-};
-
-struct Depth {
-    bool test;
-    CompareFunc func;
-    bool write;
-    Format format;
-};
-
-const Depth kNoDepth{false, CompareFunc::Always, false, Format::D24S8};
-const Depth kDepths[] = {
-    {true, CompareFunc::Less, true, Format::D24S8},
-    {true, CompareFunc::LessEqual, true, Format::D24X8},
-    {true, CompareFunc::Less, false, Format::D24S8},
-    {true, CompareFunc::LessEqual, false, Format::D24X4S4},
-};
-
-void expectSameSurface(const RenderTargetView& generic, const RenderTargetView& fused, const char* what) {
-    int mismatches = 0;
-    for (int32_t y = 0; y < kHeight && mismatches < 5; ++y) {
-        for (int32_t x = 0; x < kWidth && mismatches < 5; ++x) {
-            const uint32_t a = pixelOf(generic, uint32_t(x), uint32_t(y));
-            const uint32_t b = pixelOf(fused, uint32_t(x), uint32_t(y));
-            if (a != b) {
-                ++mismatches;
-                ADD_FAILURE() << what << " " << x << "," << y << std::hex << ": generic 0x" << a << ", fused 0x" << b;
-            }
-        }
-    }
-}
+using namespace fused;
 
 // Renders with the generic path and with `path`, same start, and compares.
 void expectSameBits(const Key& key, bool perspective, bool flat, bool withDiffuse, Path path, uint32_t seed,
@@ -333,10 +178,13 @@ TEST(FusedFill, TexturedIsNotChosenWhereTheSamplerNeedsMore) {
     EXPECT_EQ(chosen->isa(), kernels::FusedIsa::Avx2);
     EXPECT_FALSE(chosen->useIsa(kernels::FusedIsa::Sse2));
     EXPECT_FALSE(chosen->useIsa(kernels::FusedIsa::Avx512));
+    // The row kernels decline; the quad kernels (kernels_fused_quads_test.cpp)
+    // may take the draw.
     auto rejected = [&](auto change) {
         DrawCall d = base;
         change(d);
-        return !FusedFill::choose(d, interpolation, false).has_value();
+        const std::optional<FusedFill> f = FusedFill::choose(d, interpolation, false);
+        return !f.has_value() || !f->rows();
     };
     EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].sampler.mipFilter = MipFilter::Point; }));
     EXPECT_TRUE(rejected([](DrawCall& d) { d.pixel.stages[0].sampler.minFilter = TextureFilter::Point; }));

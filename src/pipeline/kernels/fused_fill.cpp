@@ -100,14 +100,10 @@ bool modulatesTextureByDiffuse(TextureOp op, const StageArg (&args)[3]) {
 }
 
 // Stage 0 MODULATE(TEXTURE, DIFFUSE) with alpha MODULATE(TEXTURE, DIFFUSE),
-// SELECTARG of TEXTURE or of DIFFUSE, or DISABLE; stage 1 DISABLE; no
-// specular add, no fog. Sets which alphas the alpha is the product of.
-bool modulatesTexture(const PixelState& pixel, FusedTexture& texture) {
-    const TextureStage& s = pixel.stages[0];
-    if (pixel.specularEnable || pixel.fog.mode != FogBlendMode::None || s.resultToTemp ||
-        pixel.stages[1].colorOp != TextureOp::Disable || !modulatesTextureByDiffuse(s.colorOp, s.colorArg)) {
-        return false;
-    }
+// SELECTARG of TEXTURE or of DIFFUSE, or DISABLE. Sets which alphas the
+// alpha is the product of.
+bool modulatesStage0(const TextureStage& s, FusedTexture& texture) {
+    if (s.resultToTemp || !modulatesTextureByDiffuse(s.colorOp, s.colorArg)) return false;
     const StageArg* selected = s.alphaOp == TextureOp::SelectArg1   ? &s.alphaArg[1]
                                : s.alphaOp == TextureOp::SelectArg2 ? &s.alphaArg[2]
                                                                     : nullptr;
@@ -123,6 +119,12 @@ bool modulatesTexture(const PixelState& pixel, FusedTexture& texture) {
         return false;
     }
     return true;
+}
+
+// modulatesStage0, stage 1 DISABLE, no specular add, no fog.
+bool modulatesTexture(const PixelState& pixel, FusedTexture& texture) {
+    return !pixel.specularEnable && pixel.fog.mode == FogBlendMode::None &&
+           pixel.stages[1].colorOp == TextureOp::Disable && modulatesStage0(pixel.stages[0], texture);
 }
 
 bool isPowerOfTwo(uint32_t v) { return v != 0 && (v & (v - 1)) == 0; }
@@ -161,9 +163,81 @@ bool fusedSampler(const TextureStage& stage, FusedTexture& texture, FusedKey& ke
     return true;
 }
 
-uint16_t texCoordTarget(unsigned component) {
+uint16_t texCoordTarget(unsigned component, unsigned set = 0) {
     return static_cast<uint16_t>(
-        (offsetof(PixelBatch, texCoord) + component * sizeof(float) * kBatchPixels) / sizeof(float));
+        (offsetof(PixelBatch, texCoord) + (set * 4 + component) * sizeof(float) * kBatchPixels) / sizeof(float));
+}
+
+uint16_t laneTarget(size_t offset, unsigned channel) {
+    return static_cast<uint16_t>((offset + channel * sizeof(float) * kBatchPixels) / sizeof(float));
+}
+
+int32_t maskOf(uint32_t size) { return (size & (size - 1)) == 0 ? int32_t(size - 1) : -1; }
+
+// A stage's texture as the quad kernels sample it, where the batch path
+// takes the fast A8R8G8B8 / X8R8G8B8 sampler (chooseFastArgb8Sampler's
+// conditions) and no projection.
+bool quadSampler(const TextureStage& stage, FusedStageTexture& out) {
+    const SampledTexture* t = stage.texture.get();
+    if (!t || t->type != TextureType::Texture2D || !t->format || !t->format->decodeFloat || t->levelCount == 0 ||
+        t->levelCount > FusedStageTexture::kMaxLevels || stage.projectComponent >= 0) {
+        return false;
+    }
+    const format::Format f = t->format->format;
+    if (f != format::Format::A8R8G8B8 && f != format::Format::X8R8G8B8) return false;
+    const SamplerBinding binding = makeSamplerBinding(stage);
+    const SamplerState& st = binding.state;
+    if (st.minFilter == TextureFilter::Anisotropic || st.addressU != st.addressV ||
+        (st.addressU != AddressMode::Wrap && st.addressU != AddressMode::Clamp)) {
+        return false;
+    }
+    for (uint32_t i = 0; i < t->levelCount; ++i) {
+        const TextureLevel& l = t->level(0, i);
+        out.levels[i] = {l.bits(), l.pitch, int32_t(l.width), int32_t(l.height), maskOf(l.width), maskOf(l.height)};
+    }
+    out.firstLevel = binding.firstLevel;
+    out.lastLevel = binding.lastLevel;
+    out.width0 = float(t->level(0, 0).width);
+    out.height0 = float(t->level(0, 0).height);
+    out.lodBias = st.lodBias;
+    out.magLinear = st.magFilter != TextureFilter::Point;
+    out.minLinear = st.minFilter != TextureFilter::Point;
+    out.needsLod = st.mipFilter != MipFilter::None || out.magLinear != out.minLinear;
+    out.mipFilter = st.mipFilter == MipFilter::Linear ? 2 : st.mipFilter == MipFilter::Point ? 1 : 0;
+    out.clamp = st.addressU == AddressMode::Clamp;
+    out.opaque = f == format::Format::X8R8G8B8;
+    return true;
+}
+
+bool isCurrentArg(const StageArg& arg) {
+    return arg.source == ArgSource::Current && !arg.complement && !arg.alphaReplicate;
+}
+
+// What the quad kernels shade (FusedQuadShading): stage 0 as
+// modulatesTexture without its limits on stage 1, specular and fog; stage 1
+// MODULATE / MODULATE2X of TEXTURE and CURRENT with ALPHAOP DISABLE; fog
+// from the vertices or none.
+bool quadShading(const PixelState& pixel, FusedQuadShading& q, FusedTexture& alpha) {
+    if (!modulatesStage0(pixel.stages[0], alpha) || !quadSampler(pixel.stages[0], q.stage[0])) return false;
+    const TextureStage& s1 = pixel.stages[1];
+    q.secondStage = s1.colorOp != TextureOp::Disable;
+    if (q.secondStage) {
+        const bool ops = s1.colorOp == TextureOp::Modulate || s1.colorOp == TextureOp::Modulate2x;
+        const bool args = (isTextureArg(s1.colorArg[1]) && isCurrentArg(s1.colorArg[2])) ||
+                          (isCurrentArg(s1.colorArg[1]) && isTextureArg(s1.colorArg[2]));
+        if (!ops || !args || s1.alphaOp != TextureOp::Disable || s1.resultToTemp ||
+            pixel.stages[2].colorOp != TextureOp::Disable || !quadSampler(s1, q.stage[1])) {
+            return false;
+        }
+        q.modulate2x = s1.colorOp == TextureOp::Modulate2x;
+    }
+    if (pixel.fog.mode != FogBlendMode::None && pixel.fog.mode != FogBlendMode::Vertex) return false;
+    q.specular = pixel.specularEnable;
+    q.fog = pixel.fog.mode == FogBlendMode::Vertex;
+    q.fogColor[0] = pixel.fog.color.r;
+    q.fogColor[1] = pixel.fog.color.g;
+    q.fogColor[2] = pixel.fog.color.b;
+    return true;
 }
 
 }  // namespace
@@ -185,10 +259,13 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
     if (reference || draw.pixel.genericKernels || draw.raster.samples != 1) return std::nullopt;
     FusedFill f;
     const bool untextured = shadesDiffuse(draw.pixel);
-    if (!untextured && !(modulatesTexture(draw.pixel, f.m_target.texture) &&
-                         fusedSampler(draw.pixel.stages[0], f.m_target.texture, f.m_key))) {
-        return std::nullopt;
-    }
+    // Textured: the row kernels for one level without mipmapping, the quad
+    // kernels (AVX2) for what they shade; both where both fit.
+    bool rows = untextured ||
+                (modulatesTexture(draw.pixel, f.m_target.texture) && fusedSampler(draw.pixel.stages[0], f.m_target.texture, f.m_key));
+    bool quads = !untextured && cpuSupports(FusedIsa::Avx2) &&
+                 quadShading(draw.pixel, f.m_quadShading, f.m_target.texture);
+    if (!rows && !quads) return std::nullopt;
     const OutputState& st = draw.output;
     if (!st.color || st.color.samples != 1) return std::nullopt;
     const output::OutputContext c = output::makeOutputContext(st);
@@ -200,23 +277,32 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
         if (scale != 0.0f) return std::nullopt;
     }
     if (!blendKey(st, f.m_key.blend) || !depthKey(c, draw.raster, f.m_key.depth)) return std::nullopt;
-    // The textured kernels have no depth test.
-    if (!untextured && f.m_key.depth != FusedDepth::None) return std::nullopt;
+    // The textured row kernels have no depth test.
+    if (!untextured && f.m_key.depth != FusedDepth::None) rows = false;
 
     const raster::InterpolationLayout& layout = interpolation.polygons;
     for (unsigned k = 0; k < layout.count; ++k) {
+        const bool smooth = k < layout.smoothCount;
+        const uint16_t target = layout.components[k].target;
         for (unsigned ch = 0; ch < 4; ++ch) {
-            if (layout.components[k].target != diffuseTarget(ch)) continue;
-            (k < layout.smoothCount ? f.m_smoothPlane : f.m_flatPlane)[ch] = int16_t(k);
+            if (target == diffuseTarget(ch)) (smooth ? f.m_smoothPlane : f.m_flatPlane)[ch] = int16_t(k);
+            if (ch < 3 && target == laneTarget(offsetof(PixelBatch, specular), ch)) {
+                (smooth ? f.m_specularPlane : f.m_specularFlat)[ch] = int16_t(k);
+            }
         }
+        if (target == laneTarget(offsetof(PixelBatch, fog), 0)) (smooth ? f.m_fogPlane : f.m_fogFlat) = int16_t(k);
         for (unsigned uv = 0; uv < 2; ++uv) {
-            if (k < layout.smoothCount && layout.components[k].target == texCoordTarget(uv)) f.m_uvPlane[uv] = int16_t(k);
+            if (smooth && target == texCoordTarget(uv)) f.m_uvPlane[uv] = int16_t(k);
+            if (smooth && target == texCoordTarget(uv, 1)) f.m_uv1Plane[uv] = int16_t(k);
         }
     }
     if (!untextured) {
         // Texture coordinates always interpolate; a draw without them reads (0, 0).
         if (f.m_uvPlane[0] < 0 || f.m_uvPlane[1] < 0) return std::nullopt;
+        if (quads && f.m_quadShading.secondStage && (f.m_uv1Plane[0] < 0 || f.m_uv1Plane[1] < 0)) quads = false;
+        if (!rows && !quads) return std::nullopt;
         f.m_texture = draw.pixel.stages[0].texture;
+        if (quads && f.m_quadShading.secondStage) f.m_texture1 = draw.pixel.stages[1].texture;
     }
     f.m_key.alpha = hasAlpha;
     f.m_target.color = c.color;
@@ -224,19 +310,22 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
     f.m_target.depth = c.depth;
     f.m_target.depthPitch = c.depthPitch;
     f.m_offset = draw.raster.sampleOffsets[0];
+    f.m_quadShading.alphaTarget = hasAlpha;
+    f.m_quadShading.blend = f.m_key.blend;
+    if (quads) f.m_quadKernels = fusedQuadKernelsAvx2(f.m_key.depth);
     // Textured: the AVX2 build or nothing (see fused_fill_impl.h).
     f.m_isa = !untextured                       ? FusedIsa::Avx2
               : cpuSupports(FusedIsa::Avx512) ? FusedIsa::Avx512
               : cpuSupports(FusedIsa::Avx2)   ? FusedIsa::Avx2
                                               : FusedIsa::Sse2;
-    if (!cpuSupports(f.m_isa)) return std::nullopt;
-    f.m_kernels = kernelsFor(f.m_isa, f.m_key);
-    if (!f.m_kernels.affine) return std::nullopt;
+    if (rows && cpuSupports(f.m_isa)) f.m_kernels = kernelsFor(f.m_isa, f.m_key);
+    if (!f.m_kernels.affine && !f.m_quadKernels.affine) return std::nullopt;
     return f;
 }
 
 bool FusedFill::useIsa(FusedIsa isa) {
     if (!cpuSupports(isa)) return false;
+    if (!m_kernels.affine) return isa == FusedIsa::Avx2 && quads();
     const FusedKernelPair kernels = kernelsFor(isa, m_key);
     if (!kernels.affine) return false;
     m_isa = isa;
@@ -245,7 +334,9 @@ bool FusedFill::useIsa(FusedIsa isa) {
 }
 
 bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const {
-    if ((r.right - r.left) * (r.bottom - r.top) < kMinPixels) return false;
+    const bool small = (r.right - r.left) * (r.bottom - r.top) < kMinPixels;
+    const bool byRows = m_kernels.affine && !small;
+    if (!byRows && !m_quadKernels.affine) return false;
     FusedTriangle t;
     t.edgeCount = 0;
     for (const raster::EdgeFunction& e : p.edges) {
@@ -283,6 +374,31 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     for (unsigned uv = 0; uv < 2; ++uv) {
         const raster::Plane& q = attributes[m_uvPlane[uv] >= 0 ? m_uvPlane[uv] : 0];
         t.uv[uv] = FusedPlane{q.a, q.dadx, q.dady};
+    }
+    if (!byRows) {
+        for (unsigned uv = 0; uv < 2; ++uv) {
+            const raster::Plane& q = attributes[m_uv1Plane[uv] >= 0 ? m_uv1Plane[uv] : 0];
+            t.uv1[uv] = FusedPlane{q.a, q.dadx, q.dady};
+        }
+        // Absent specular reads 0, absent fog 1 (fillBatchDefaults).
+        auto plane = [&](int16_t smooth, int16_t flat, float absent, FusedPlane& out, bool& isSmooth) {
+            isSmooth = smooth >= 0;
+            if (isSmooth) {
+                const raster::Plane& q = attributes[smooth];
+                out = FusedPlane{q.a, q.dadx, q.dady};
+            } else {
+                out = FusedPlane{flat >= 0 ? attributes[flat].a : absent, 0.0f, 0.0f};
+            }
+        };
+        for (unsigned ch = 0; ch < 3; ++ch) {
+            plane(m_specularPlane[ch], m_specularFlat[ch], 0.0f, t.specular[ch], t.specularSmooth[ch]);
+        }
+        plane(m_fogPlane, m_fogFlat, 1.0f, t.fog, t.fogSmooth);
+        t.quads = &m_quadShading;
+        t.left = r.left;
+        t.right = r.right;
+        (p.perspective ? m_quadKernels.perspective : m_quadKernels.affine)(m_target, t);
+        return true;
     }
     const FusedTriangleFn kernel = p.perspective ? m_kernels.perspective : m_kernels.affine;
     for (int32_t left = r.left; left < r.right; left += kFusedMaxColumns) {

@@ -40,6 +40,12 @@ public:
     // there; both give the same bits).
     static constexpr int32_t kMinPixels = 64;
 
+    // Whether the quad kernels (mip-mapped, depth-tested, two-stage, fogged
+    // textured draws; any triangle size) draw what the row kernels do not.
+    bool quads() const { return m_quadKernels.affine != nullptr; }
+    // Whether the row kernels (spans of rectangles of kMinPixels or more) draw.
+    bool rows() const { return m_kernels.affine != nullptr; }
+
     // The instruction set of the kernels: the widest the CPU has (textured:
     // AVX2), unless a test asks for another with useIsa (false: the CPU or
     // the build lacks it for this key).
@@ -50,7 +56,8 @@ private:
     FusedFill() = default;
 
     FusedTarget m_target{};
-    FusedKernelPair m_kernels{};
+    FusedKernelPair m_kernels{};      // the row kernels, or none (quad kernels only)
+    FusedKernelPair m_quadKernels{};  // or none
     FusedKey m_key{};
     FusedIsa m_isa = FusedIsa::Sse2;
     SampleOffset m_offset{};
@@ -59,8 +66,13 @@ private:
     int16_t m_smoothPlane[4] = {-1, -1, -1, -1};
     int16_t m_flatPlane[4] = {-1, -1, -1, -1};
     int16_t m_uvPlane[2] = {-1, -1};  // textured: the planes of stage 0's u and v
-    // Keeps the sampled level alive as long as the draw (it is the draw's).
-    std::shared_ptr<const SampledTexture> m_texture;
+    int16_t m_uv1Plane[2] = {-1, -1};  // quad kernels with two stages: stage 1's
+    int16_t m_specularPlane[3] = {-1, -1, -1};  // smooth planes, as m_smoothPlane
+    int16_t m_specularFlat[3] = {-1, -1, -1};
+    int16_t m_fogPlane = -1, m_fogFlat = -1;
+    FusedQuadShading m_quadShading{};
+    // Keep the sampled levels alive as long as the draw (they are the draw's).
+    std::shared_ptr<const SampledTexture> m_texture, m_texture1;
 };
 
 }  // namespace d3d8cpu::pipeline::kernels

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "pipeline/pixel/sampler_fast_kernels.h"
+
 namespace d3d8cpu::pipeline::kernels {
 
 // The blend keys the fused kernel handles (BLENDOP ADD); anything else takes
@@ -29,6 +31,8 @@ struct FusedPlane {
     float a, dadx, dady;
 };
 
+struct FusedQuadShading;
+
 // One triangle clipped to a rectangle of at most kFusedMaxColumns columns.
 struct FusedTriangle {
     // The edges that cross the rectangle (edges inside everywhere are left
@@ -46,6 +50,14 @@ struct FusedTriangle {
     FusedPlane rhw;    // used by the perspective kernel only
     FusedPlane depth;  // used with a depth test only
     FusedPlane uv[2];  // texture coordinates (over w in perspective), textured kernels only
+    // The quad kernels only: stage 1's coordinates, specular r, g, b and the
+    // fog factor; smooth as for the diffuse channels.
+    FusedPlane uv1[2];
+    FusedPlane specular[3];
+    FusedPlane fog;
+    bool specularSmooth[3];
+    bool fogSmooth;
+    const FusedQuadShading* quads;  // what the quad kernels shade
 };
 
 // The sampled level and the alpha rule of the textured kernels, as the fast
@@ -60,12 +72,42 @@ struct FusedTexture {
     bool diffuseAlpha;     // ... diffuse alpha (either or both)
 };
 
+// A texture stage as the quad kernels sample it: the fast sampler's levels
+// and level-of-detail rule (texture_lod.cpp, sampler_fast_argb8.cpp).
+struct FusedStageTexture {
+    static constexpr unsigned kMaxLevels = 16;
+    fast::Level levels[kMaxLevels];
+    uint32_t firstLevel, lastLevel;
+    float width0, height0;  // level 0's size: the derivatives' scale
+    float lodBias;
+    bool needsLod;  // MIPFILTER not NONE, or MAG and MIN differ in being POINT
+    bool magLinear, minLinear;
+    uint8_t mipFilter;  // 0 NONE, 1 POINT, 2 LINEAR
+    bool clamp;         // both axes CLAMP (else both WRAP, power-of-two sizes)
+    bool opaque;        // X8R8G8B8: alpha reads 255
+};
+
+// What the quad kernels shade: stage 0 MODULATE(TEXTURE, DIFFUSE) (alpha as
+// FusedTexture's flags), optionally stage 1 MODULATE or MODULATE2X(TEXTURE,
+// CURRENT) with ALPHAOP DISABLE, the specular add, vertex fog; then the
+// output of FusedKey's blend into an 8:8:8:8 target.
+struct FusedQuadShading {
+    FusedStageTexture stage[2];
+    bool secondStage;
+    bool modulate2x;  // stage 1's operation (else MODULATE)
+    bool specular;
+    bool fog;
+    float fogColor[3];
+    bool alphaTarget;  // A8R8G8B8 (else X8R8G8B8)
+    FusedBlend blend;
+};
+
 struct FusedTarget {
     uint8_t* color;  // pixel (0, 0) of the X8R8G8B8 / A8R8G8B8 render target
     uint32_t pitch;
     uint8_t* depth;  // pixel (0, 0) of the depth buffer, with a depth key
     uint32_t depthPitch;
-    FusedTexture texture;  // textured kernels only
+    FusedTexture texture;  // textured kernels only (the quad kernels: stage 0's alpha flags)
 };
 
 using FusedTriangleFn = void (*)(const FusedTarget& target, const FusedTriangle& triangle);
@@ -88,5 +130,11 @@ struct FusedKey {
 FusedKernelPair fusedKernelsSse2(const FusedKey& key);
 FusedKernelPair fusedKernelsAvx2(const FusedKey& key);
 FusedKernelPair fusedKernelsAvx512(const FusedKey& key);
+
+// The quad kernels (fused_quads_avx2.cpp): every triangle as 2x2 quads, two
+// per register, with the level of detail per quad -- the batch path's bits.
+// AVX2 only (null without it in the build); depth keys as FusedKey's, the
+// rest read from FusedTriangle::quads at run time.
+FusedKernelPair fusedQuadKernelsAvx2(FusedDepth depth);
 
 }  // namespace d3d8cpu::pipeline::kernels

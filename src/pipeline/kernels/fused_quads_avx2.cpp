@@ -1,0 +1,358 @@
+// The fused quad kernels (AVX2, built with -mavx2): a triangle's 2x2 quads,
+// two per register (lanes TL, TR, BL, BR of each), covered by the edge
+// functions, depth-tested first, then interpolated, the level of detail per
+// quad, filtered, shaded and written without a PixelBatch. Every step is the
+// batch path's arithmetic in its order (batch_interpolator_impl.h,
+// texture_lod.cpp, sampler_fast_avx2_ops.h, texture_combiner.cpp,
+// fog_blend.cpp, output_fast.cpp), so the bits are the batch path's.
+#include "pipeline/kernels/fused_fill_kernel.h"
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+
+#include <limits>
+
+#include "pipeline/pixel/sampler_fast_avx2_ops.h"
+
+namespace d3d8cpu::pipeline::kernels {
+namespace {
+
+using fast::Level;
+
+inline __m256 sat8(__m256 v) { return _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)); }
+
+inline __m256 plane8(const FusedPlane& p, __m256 fx, __m256 fy) {
+    return _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(p.a), _mm256_mul_ps(_mm256_set1_ps(p.dadx), fx)),
+                         _mm256_mul_ps(_mm256_set1_ps(p.dady), fy));
+}
+
+// Lanes [r0 r0' r1 r1' | ...] <-> two rows of four pixels.
+inline __m256i fromRows(__m128i row0, __m128i row1) {
+    return _mm256_setr_m128i(_mm_unpacklo_epi64(row0, row1), _mm_unpackhi_epi64(row0, row1));
+}
+inline void toRows(__m256i v, __m128i& row0, __m128i& row1) {
+    const __m128i lo = _mm256_castsi256_si128(v), hi = _mm256_extracti128_si256(v, 1);
+    row0 = _mm_unpacklo_epi64(lo, hi);
+    row1 = _mm_unpackhi_epi64(lo, hi);
+}
+
+// Masked loads and stores of the two rows at p (pitch bytes apart): lanes
+// outside the mask are neither read nor written (other tiles, beyond the
+// target).
+inline __m256i load2(const uint8_t* p, uint32_t pitch, __m256i mask) {
+    __m128i m0, m1;
+    toRows(mask, m0, m1);
+    return fromRows(_mm_maskload_epi32(reinterpret_cast<const int*>(p), m0),
+                    _mm_maskload_epi32(reinterpret_cast<const int*>(p + pitch), m1));
+}
+inline void store2(uint8_t* p, uint32_t pitch, __m256i mask, __m256i v) {
+    __m128i m0, m1, r0, r1;
+    toRows(mask, m0, m1);
+    toRows(v, r0, r1);
+    _mm_maskstore_epi32(reinterpret_cast<int*>(p), m0, r0);
+    _mm_maskstore_epi32(reinterpret_cast<int*>(p + pitch), m1, r1);
+}
+
+// quantizeDepth (output_ops.h) for 24 bits: saturate, d * (2^24 - 1) + 0.5
+// in double, truncated.
+inline __m256i quantizeDepth24(__m256 depth) {
+    const __m256 s = sat8(depth);
+    const __m256d scale = _mm256_set1_pd(16777215.0), half = _mm256_set1_pd(0.5);
+    const __m128i lo = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(s)), scale), half));
+    const __m128i hi =
+        _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(s, 1)), scale), half));
+    return _mm256_setr_m128i(lo, hi);
+}
+
+// v / 255 of an 8-bit channel through double, as fused_fill_impl.h's decode
+// (the correctly rounded quotient, the format layer's value).
+inline __m256 decode8(__m256i pixels, int shift) {
+    const __m256i v = _mm256_and_si256(_mm256_srl_epi32(pixels, _mm_cvtsi32_si128(shift)), _mm256_set1_epi32(0xFF));
+    const __m256d k = _mm256_set1_pd(1.0 / 255.0);
+    const __m128 lo = _mm256_cvtpd_ps(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_castsi256_si128(v)), k));
+    const __m128 hi = _mm256_cvtpd_ps(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_extracti128_si256(v, 1)), k));
+    return _mm256_setr_m128(lo, hi);
+}
+
+inline __m256i encode8(__m256 f) {
+    return _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(f, _mm256_set1_ps(255.0f)), _mm256_set1_ps(0.5f)));
+}
+
+// How one quad is filtered (sampleWide's QuadPlan, by level index).
+struct Plan {
+    uint32_t level0, level1;
+    float fraction;
+    bool linear, blend;
+    bool operator==(const Plan& o) const {
+        return level0 == o.level0 && linear == o.linear && blend == o.blend && (!blend || level1 == o.level1);
+    }
+};
+
+// isotropicLods4 (texture_lod.cpp) on eight lanes: the polynomial log2,
+// 0.5 log2(major) + bias, bounded to [-64, 64].
+inline __m256 isotropicLod8(__m256 x, float bias) {
+    const __m256i bits = _mm256_castps_si256(x);
+    const __m256 exponent = _mm256_cvtepi32_ps(_mm256_sub_epi32(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(127)));
+    const __m256 m = _mm256_castsi256_ps(
+        _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
+    const __m256 t = _mm256_sub_ps(m, _mm256_set1_ps(1.0f));
+    __m256 p = _mm256_add_ps(_mm256_set1_ps(0.121902015f), _mm256_mul_ps(t, _mm256_set1_ps(-0.0260617977f)));
+    p = _mm256_add_ps(_mm256_set1_ps(-0.277352926f), _mm256_mul_ps(t, p));
+    p = _mm256_add_ps(_mm256_set1_ps(0.456888664f), _mm256_mul_ps(t, p));
+    p = _mm256_add_ps(_mm256_set1_ps(-0.717897279f), _mm256_mul_ps(t, p));
+    p = _mm256_add_ps(_mm256_set1_ps(1.44251696f), _mm256_mul_ps(t, p));
+    __m256 r = _mm256_add_ps(exponent, _mm256_mul_ps(t, p));
+    const __m256 finite = _mm256_cmp_ps(x, _mm256_set1_ps(std::numeric_limits<float>::infinity()), _CMP_LT_OQ);
+    r = _mm256_blendv_ps(_mm256_set1_ps(64.0f), r, finite);
+    const __m256 positive = _mm256_cmp_ps(x, _mm256_setzero_ps(), _CMP_GT_OQ);
+    r = _mm256_blendv_ps(_mm256_set1_ps(-64.0f), r, positive);
+    r = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), r), _mm256_set1_ps(bias));
+    return _mm256_min_ps(_mm256_max_ps(r, _mm256_set1_ps(-64.0f)), _mm256_set1_ps(64.0f));
+}
+
+// floorToInt (sampler_math.h).
+inline int32_t floorScalar(float f) {
+    f = f > -1.0e9f ? f : -1.0e9f;
+    f = f < 1.0e9f ? f : 1.0e9f;
+    const int32_t i = int32_t(f);
+    return float(i) > f ? i - 1 : i;
+}
+
+inline uint32_t clampLevel(int32_t level, const FusedStageTexture& s) {
+    if (level <= int32_t(s.firstLevel)) return s.firstLevel;
+    if (level >= int32_t(s.lastLevel)) return s.lastLevel;
+    return uint32_t(level);
+}
+
+// selectLevels4 and sampleWide's plan for one quad at `lod`.
+inline Plan planFor(const FusedStageTexture& s, float lod) {
+    if (!(lod > 0.0f)) return {s.firstLevel, s.firstLevel, 0.0f, s.magLinear, false};
+    Plan p{s.firstLevel, s.firstLevel, 0.0f, s.minLinear, false};
+    if (s.mipFilter == 1) {
+        p.level0 = p.level1 = clampLevel(floorScalar(lod + 0.5f), s);
+    } else if (s.mipFilter == 2) {
+        const int32_t base = floorScalar(lod);
+        p.level0 = clampLevel(base, s);
+        p.level1 = clampLevel(base + 1, s);
+        p.fraction = p.level0 == p.level1 ? 0.0f : lod - float(base);
+    }
+    p.blend = p.level1 != p.level0 && p.fraction > 0.0f;
+    return p;
+}
+
+// The plans of the two quads of (u, v) (chooseBatchLods' derivatives: top
+// right and bottom left minus top left, in level-0 texels).
+inline void plans(const FusedStageTexture& s, __m256 u, __m256 v, Plan (&out)[2]) {
+    if (!s.needsLod) {
+        out[0] = out[1] = Plan{s.firstLevel, s.firstLevel, 0.0f, s.magLinear, false};
+        return;
+    }
+    const __m256i tl = _mm256_setr_epi32(0, 0, 0, 0, 4, 4, 4, 4);
+    const __m256i tr = _mm256_setr_epi32(1, 1, 1, 1, 5, 5, 5, 5);
+    const __m256i bl = _mm256_setr_epi32(2, 2, 2, 2, 6, 6, 6, 6);
+    const __m256 su = _mm256_set1_ps(s.width0), sv = _mm256_set1_ps(s.height0);
+    const __m256 u0 = _mm256_permutevar8x32_ps(u, tl), v0 = _mm256_permutevar8x32_ps(v, tl);
+    const __m256 dxu = _mm256_mul_ps(_mm256_sub_ps(_mm256_permutevar8x32_ps(u, tr), u0), su);
+    const __m256 dyu = _mm256_mul_ps(_mm256_sub_ps(_mm256_permutevar8x32_ps(u, bl), u0), su);
+    const __m256 dxv = _mm256_mul_ps(_mm256_sub_ps(_mm256_permutevar8x32_ps(v, tr), v0), sv);
+    const __m256 dyv = _mm256_mul_ps(_mm256_sub_ps(_mm256_permutevar8x32_ps(v, bl), v0), sv);
+    const __m256 zero = _mm256_setzero_ps();
+    const __m256 lengthX = _mm256_add_ps(_mm256_add_ps(zero, _mm256_mul_ps(dxu, dxu)), _mm256_mul_ps(dxv, dxv));
+    const __m256 lengthY = _mm256_add_ps(_mm256_add_ps(zero, _mm256_mul_ps(dyu, dyu)), _mm256_mul_ps(dyv, dyv));
+    const __m256 lod = isotropicLod8(_mm256_max_ps(lengthY, lengthX), s.lodBias);
+    out[0] = planFor(s, _mm256_cvtss_f32(lod));
+    out[1] = planFor(s, _mm_cvtss_f32(_mm256_extractf128_ps(lod, 1)));
+}
+
+template <bool kClamp, bool kOpaque>
+inline void filterPlan(const FusedStageTexture& s, const Plan& a, const Plan& b, __m256 u, __m256 v, __m256* c) {
+    fast::filter8<kClamp, kClamp, kOpaque>(s.levels[a.level0], a.linear, u, v, c);
+    if (a.blend) {
+        __m256 d[4];
+        fast::filter8<kClamp, kClamp, kOpaque>(s.levels[a.level1], a.linear, u, v, d);
+        const __m256 f = _mm256_setr_m128(_mm_set1_ps(a.fraction), _mm_set1_ps(b.fraction));
+        for (unsigned k = 0; k < 4; ++k) c[k] = fast::lerp8(c[k], d[k], f);
+    }
+}
+
+// The fast sampler's wide kernel on two quads: one filter when their plans
+// agree, else each plan over both and the halves put together (the same
+// bits per lane). A quad without written pixels takes the other's plan.
+template <bool kClamp, bool kOpaque>
+inline void sampleQuads(const FusedStageTexture& s, Plan (&p)[2], int written, __m256 u, __m256 v, __m256* c) {
+    if ((written & 0xF0) == 0) p[1] = p[0];
+    if ((written & 0x0F) == 0) p[0] = p[1];
+    if (p[0] == p[1]) {
+        filterPlan<kClamp, kOpaque>(s, p[0], p[1], u, v, c);
+    } else {
+        __m256 d[4];
+        filterPlan<kClamp, kOpaque>(s, p[0], p[0], u, v, c);
+        filterPlan<kClamp, kOpaque>(s, p[1], p[1], u, v, d);
+        for (unsigned k = 0; k < 4; ++k) c[k] = _mm256_blend_ps(c[k], d[k], 0xF0);
+    }
+    const __m256 scale = _mm256_set1_ps(1.0f / 255.0f);
+    for (unsigned k = 0; k < 4; ++k) c[k] = _mm256_mul_ps(c[k], scale);
+}
+
+inline void sample(const FusedStageTexture& s, int written, __m256 u, __m256 v, __m256* c) {
+    Plan p[2];
+    plans(s, u, v, p);
+    if (s.clamp) {
+        s.opaque ? sampleQuads<true, true>(s, p, written, u, v, c) : sampleQuads<true, false>(s, p, written, u, v, c);
+    } else {
+        s.opaque ? sampleQuads<false, true>(s, p, written, u, v, c) : sampleQuads<false, false>(s, p, written, u, v, c);
+    }
+}
+
+// The output stage's colour arithmetic (fused_fill_impl.h's shade):
+// saturate, blend s * sf + d * df, saturate, encode.
+inline __m256i shade(const FusedQuadShading& q, const __m256 (&c)[4], __m256i old) {
+    static constexpr int kShift[4] = {16, 8, 0, 24};
+    const __m256 one = _mm256_set1_ps(1.0f);
+    const __m256 sa = sat8(c[3]);
+    __m256i pixel = q.alphaTarget ? _mm256_setzero_si256() : _mm256_set1_epi32(int32_t(0xFF000000u));
+    for (unsigned ch = 0; ch < (q.alphaTarget ? 4u : 3u); ++ch) {
+        __m256 o = ch == 3 ? sa : sat8(c[ch]);
+        if (q.blend != FusedBlend::Off) {
+            const __m256 d = ch == 3 ? (q.alphaTarget ? decode8(old, 24) : one) : decode8(old, kShift[ch]);
+            const __m256 sf = q.blend == FusedBlend::OneOne ? one : sa;
+            const __m256 df = q.blend == FusedBlend::SrcAlphaInvSrcAlpha ? _mm256_sub_ps(one, sa) : one;
+            o = sat8(_mm256_add_ps(_mm256_mul_ps(o, sf), _mm256_mul_ps(d, df)));
+        }
+        pixel = _mm256_or_si256(pixel, _mm256_sll_epi32(encode8(o), _mm_cvtsi32_si128(kShift[ch])));
+    }
+    return pixel;
+}
+
+template <FusedDepth D>
+constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
+
+template <FusedDepth D, bool kPerspective>
+void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
+    const FusedQuadShading& q = *t.quads;
+    const __m256i laneX = _mm256_setr_epi32(0, 1, 0, 1, 2, 3, 2, 3);
+    const __m256i laneY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
+    __m256i offsets[3];
+    for (uint32_t e = 0; e < t.edgeCount; ++e) {
+        offsets[e] = _mm256_sub_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(t.edgeDx[e]), laneY),
+                                      _mm256_mullo_epi32(_mm256_set1_epi32(t.edgeDy[e]), laneX));
+    }
+    const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
+    const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
+    const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
+    const __m256 one = _mm256_set1_ps(1.0f);
+    for (int32_t qy = y0; qy < t.bottom; qy += 2) {
+        const __m256i y = _mm256_add_epi32(_mm256_set1_epi32(qy), laneY);
+        const __m256i rows = _mm256_and_si256(_mm256_cmpgt_epi32(y, top), _mm256_cmpgt_epi32(bottom, y));
+        const __m256 fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0));
+        int64_t f[3];
+        for (uint32_t e = 0; e < t.edgeCount; ++e) {
+            f[e] = t.edgeC[e] + int64_t(t.edgeDx[e]) * qy - int64_t(t.edgeDy[e]) * x0;
+        }
+        uint8_t* colorRow = target.color + size_t(qy) * target.pitch;
+        uint8_t* depthRow = D != FusedDepth::None ? target.depth + size_t(qy) * target.depthPitch : nullptr;
+        for (int32_t qx = x0; qx < t.right; qx += 4) {
+            const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(qx), laneX);
+            const __m256i inRect =
+                _mm256_and_si256(rows, _mm256_and_si256(_mm256_cmpgt_epi32(x, left), _mm256_cmpgt_epi32(right, x)));
+            // An edge value clamped as the rasteriser's clampEdge: the sign
+            // of value + lane offset is exact.
+            __m256i outside = _mm256_setzero_si256();
+            for (uint32_t e = 0; e < t.edgeCount; ++e) {
+                constexpr int64_t kLimit = int64_t(1) << 30;
+                const int64_t v = f[e] < -kLimit ? -kLimit : (f[e] > kLimit ? kLimit : f[e]);
+                outside = _mm256_or_si256(outside, _mm256_add_epi32(_mm256_set1_epi32(int32_t(v)), offsets[e]));
+                f[e] -= int64_t(t.edgeDy[e]) * 4;
+            }
+            __m256i pass = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), inRect);
+            if (_mm256_testz_si256(pass, pass)) continue;
+            const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
+            uint8_t* colorAt = colorRow + size_t(qx) * 4;
+
+            if constexpr (D != FusedDepth::None) {
+                uint8_t* depthAt = depthRow + size_t(qx) * 4;
+                const __m256i stored = load2(depthAt, target.depthPitch, inRect);
+                const __m256i z = quantizeDepth24(plane8(t.depth, fx, fy));
+                const __m256i s = _mm256_srli_epi32(stored, 8);
+                const __m256i zPass = D == FusedDepth::Less || D == FusedDepth::LessNoWrite
+                                          ? _mm256_cmpgt_epi32(s, z)
+                                          : _mm256_cmpgt_epi32(_mm256_add_epi32(s, _mm256_set1_epi32(1)), z);
+                pass = _mm256_and_si256(pass, zPass);
+                if (_mm256_testz_si256(pass, pass)) continue;
+                if constexpr (kDepthWrites<D>) {
+                    const __m256i written =
+                        _mm256_or_si256(_mm256_and_si256(stored, _mm256_set1_epi32(0xFF)), _mm256_slli_epi32(z, 8));
+                    store2(depthAt, target.depthPitch, pass, written);
+                }
+            }
+            const int written = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
+
+            __m256 w = one;
+            if constexpr (kPerspective) w = _mm256_div_ps(one, plane8(t.rhw, fx, fy));
+            auto attribute = [&](const FusedPlane& p, bool smooth) {
+                const __m256 a = plane8(p, fx, fy);
+                return kPerspective && smooth ? _mm256_mul_ps(a, w) : a;
+            };
+            __m256 c[4];
+            __m256 tex[4];
+            sample(q.stage[0], written, attribute(t.uv[0], true), attribute(t.uv[1], true), tex);
+            // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product
+            // of the alphas the alpha operation reads (saturated by the output).
+            for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
+            const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
+            c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one,
+                                 target.texture.diffuseAlpha ? diffuseAlpha : one);
+            if (q.secondStage) {
+                sample(q.stage[1], written, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
+                for (unsigned ch = 0; ch < 3; ++ch) {
+                    const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
+                    c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
+                }
+            }
+            if (q.specular) {
+                // MINPS then MAXPS, as pixel_shading.cpp (NaN reads 1).
+                for (unsigned ch = 0; ch < 3; ++ch) {
+                    const __m256 sum = _mm256_add_ps(c[ch], attribute(t.specular[ch], t.specularSmooth[ch]));
+                    c[ch] = _mm256_max_ps(_mm256_min_ps(sum, one), _mm256_setzero_ps());
+                }
+            }
+            if (q.fog) {
+                const __m256 k = sat8(attribute(t.fog, t.fogSmooth));
+                const __m256 rest = _mm256_sub_ps(one, k);
+                for (unsigned ch = 0; ch < 3; ++ch) {
+                    c[ch] = _mm256_add_ps(_mm256_mul_ps(k, c[ch]), _mm256_mul_ps(rest, _mm256_set1_ps(q.fogColor[ch])));
+                }
+            }
+            const __m256i old = q.blend != FusedBlend::Off ? load2(colorAt, target.pitch, pass) : _mm256_setzero_si256();
+            store2(colorAt, target.pitch, pass, shade(q, c, old));
+        }
+    }
+}
+
+template <FusedDepth D>
+FusedKernelPair pairFor() {
+    return {&quadTriangle<D, false>, &quadTriangle<D, true>};
+}
+
+}  // namespace
+
+FusedKernelPair fusedQuadKernelsAvx2(FusedDepth depth) {
+    switch (depth) {
+        case FusedDepth::None: return pairFor<FusedDepth::None>();
+        case FusedDepth::Less: return pairFor<FusedDepth::Less>();
+        case FusedDepth::LessEqual: return pairFor<FusedDepth::LessEqual>();
+        case FusedDepth::LessNoWrite: return pairFor<FusedDepth::LessNoWrite>();
+        case FusedDepth::LessEqualNoWrite: return pairFor<FusedDepth::LessEqualNoWrite>();
+    }
+    return {nullptr, nullptr};
+}
+
+}  // namespace d3d8cpu::pipeline::kernels
+
+#else
+
+namespace d3d8cpu::pipeline::kernels {
+FusedKernelPair fusedQuadKernelsAvx2(FusedDepth) { return {nullptr, nullptr}; }
+}  // namespace d3d8cpu::pipeline::kernels
+
+#endif
