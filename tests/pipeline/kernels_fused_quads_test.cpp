@@ -28,12 +28,14 @@ struct Attributes {
     bool flat = false;  // flat shading: the colours from the first vertex
 };
 
-// Random triangles, from a few pixels to far beyond the target, with
+// Random triangles, from a few pixels to far beyond the target (some with
+// edge values beyond 32 bits), with
 // diffuse, set 0 (and set 1) in [-1.5, 2.5] or, for some, in a smaller
 // range (magnified), specular and fog factors in [-0.25, 1.25].
 ScreenPrimitives quadTriangles(uint32_t seed, const Attributes& a) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> pos(-20.0f, float(kWidth) + 20.0f), far(-400.0f, 600.0f), step(-12.0f, 12.0f);
+    std::uniform_real_distribution<float> pos(-20.0f, float(kWidth) + 20.0f), far(-400.0f, 600.0f), step(-12.0f, 12.0f),
+        huge(-30000.0f, 30000.0f);
     std::uniform_real_distribution<float> color(-0.25f, 1.25f), rhw(0.1f, 3.0f), z(-0.1f, 1.1f), coord(-1.5f, 2.5f),
         near(0.3f, 0.4f);
     ScreenPrimitives p;
@@ -45,11 +47,12 @@ ScreenPrimitives quadTriangles(uint32_t seed, const Attributes& a) {
         p.layout.texCoordSize[set] = 2;
     }
     for (int t = 0; t < 160; ++t) {
-        const bool big = t % 11 == 0, small = t % 3 == 0, magnified = t % 5 == 0;
+        // Huge: edge values beyond 32 bits inside a tile.
+        const bool big = t % 11 == 0, huger = t % 23 == 0, small = t % 3 == 0, magnified = t % 5 == 0;
         const float cx = pos(rng), cy = pos(rng);
         for (int v = 0; v < 3; ++v) {
-            const float x = big ? far(rng) : small ? cx + step(rng) : pos(rng);
-            const float y = big ? far(rng) : small ? cy + step(rng) : pos(rng);
+            const float x = huger ? (v == 0 ? pos(rng) : huge(rng)) : big ? far(rng) : small ? cx + step(rng) : pos(rng);
+            const float y = huger ? (v == 0 ? pos(rng) : huge(rng)) : big ? far(rng) : small ? cy + step(rng) : pos(rng);
             std::vector<float> row = {x, y, z(rng), a.perspective ? rhw(rng) : 1.0f};
             for (int c = 0; c < 4; ++c) row.push_back(color(rng));
             if (a.specular) {

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <initializer_list>
+#include <limits>
 
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/texture_sampler.h"
@@ -339,6 +341,9 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     if (!byRows && !m_quadKernels.affine) return false;
     FusedTriangle t;
     t.edgeCount = 0;
+    // The quad kernels' box: whole pairs of quads from the even corner.
+    const int32_t x0 = r.left & ~1, y0 = r.top & ~1;
+    const int32_t xLast = x0 + ((r.right - x0 + 3) & ~3) - 1, yLast = y0 + ((r.bottom - y0 + 1) & ~1) - 1;
     for (const raster::EdgeFunction& e : p.edges) {
         const int64_t c = e.pixelConstant(m_offset);
         auto at = [&](int32_t x, int32_t y) { return c + int64_t(e.dx) * y - int64_t(e.dy) * x; };
@@ -347,6 +352,13 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
         // A linear function is extreme at the rectangle's corners.
         if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0 && f[3] >= 0) continue;
         if (f[0] < 0 && f[1] < 0 && f[2] < 0 && f[3] < 0) return true;
+        if (!byRows) {
+            // The quad kernels step edge values in 32 bits (an edge that
+            // crosses a tile inside the guard band always fits).
+            for (const int64_t v : {at(x0, y0), at(xLast, y0), at(x0, yLast), at(xLast, yLast)}) {
+                if (v < std::numeric_limits<int32_t>::min() || v > std::numeric_limits<int32_t>::max()) return false;
+            }
+        }
         t.edgeC[t.edgeCount] = c;
         t.edgeDx[t.edgeCount] = e.dx;
         t.edgeDy[t.edgeCount] = e.dy;

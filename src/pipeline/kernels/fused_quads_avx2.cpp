@@ -227,9 +227,91 @@ inline __m256i shade(const FusedQuadShading& q, const __m256 (&c)[4], __m256i ol
 template <FusedDepth D>
 constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
 
+// A quad with pixels to write: its top-left pixel and its lane bits (TL,
+// TR, BL, BR).
+struct Quad {
+    int32_t x, y;
+    int bits;
+};
+
+// Two pixels of row `row` (0 or 1) of a quad, as lanes 0 and 1.
+inline __m128i pairMask(int bits, int row) {
+    return _mm_setr_epi32(-((bits >> (2 * row)) & 1), -((bits >> (2 * row + 1)) & 1), 0, 0);
+}
+
+inline __m128i loadQuad(const FusedTarget& target, const Quad& q) {
+    const uint8_t* p = target.color + size_t(q.y) * target.pitch + size_t(q.x) * 4;
+    const __m128i row0 = _mm_maskload_epi32(reinterpret_cast<const int*>(p), pairMask(q.bits, 0));
+    const __m128i row1 = _mm_maskload_epi32(reinterpret_cast<const int*>(p + target.pitch), pairMask(q.bits, 1));
+    return _mm_unpacklo_epi64(row0, row1);
+}
+
+inline void storeQuad(const FusedTarget& target, const Quad& q, __m128i v) {
+    uint8_t* p = target.color + size_t(q.y) * target.pitch + size_t(q.x) * 4;
+    _mm_maskstore_epi32(reinterpret_cast<int*>(p), pairMask(q.bits, 0), v);
+    _mm_maskstore_epi32(reinterpret_cast<int*>(p + target.pitch), pairMask(q.bits, 1), _mm_unpackhi_epi64(v, v));
+}
+
+// Interpolation, level of detail, sampling, shading and output of two quads
+// of the triangle (b may repeat a with no bits: one quad).
+template <bool kPerspective>
+void shadeQuads(const FusedTarget& target, const FusedTriangle& t, const Quad& qa, const Quad& qb) {
+    const FusedQuadShading& q = *t.quads;
+    const __m256 one = _mm256_set1_ps(1.0f);
+    const __m256i x = _mm256_setr_epi32(qa.x, qa.x + 1, qa.x, qa.x + 1, qb.x, qb.x + 1, qb.x, qb.x + 1);
+    const __m256i y = _mm256_setr_epi32(qa.y, qa.y, qa.y + 1, qa.y + 1, qb.y, qb.y, qb.y + 1, qb.y + 1);
+    const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
+    const __m256 fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0));
+    const int written = qa.bits | qb.bits << 4;
+
+    __m256 w = one;
+    if constexpr (kPerspective) w = _mm256_div_ps(one, plane8(t.rhw, fx, fy));
+    auto attribute = [&](const FusedPlane& p, bool smooth) {
+        const __m256 a = plane8(p, fx, fy);
+        return kPerspective && smooth ? _mm256_mul_ps(a, w) : a;
+    };
+    __m256 c[4];
+    __m256 tex[4];
+    sample(q.stage[0], written, attribute(t.uv[0], true), attribute(t.uv[1], true), tex);
+    // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
+    // alphas the alpha operation reads (saturated by the output).
+    for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
+    const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
+    c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
+    if (q.secondStage) {
+        sample(q.stage[1], written, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
+        for (unsigned ch = 0; ch < 3; ++ch) {
+            const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
+            c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
+        }
+    }
+    if (q.specular) {
+        // MINPS then MAXPS, as pixel_shading.cpp (NaN reads 1).
+        for (unsigned ch = 0; ch < 3; ++ch) {
+            const __m256 sum = _mm256_add_ps(c[ch], attribute(t.specular[ch], t.specularSmooth[ch]));
+            c[ch] = _mm256_max_ps(_mm256_min_ps(sum, one), _mm256_setzero_ps());
+        }
+    }
+    if (q.fog) {
+        const __m256 k = sat8(attribute(t.fog, t.fogSmooth));
+        const __m256 rest = _mm256_sub_ps(one, k);
+        for (unsigned ch = 0; ch < 3; ++ch) {
+            c[ch] = _mm256_add_ps(_mm256_mul_ps(k, c[ch]), _mm256_mul_ps(rest, _mm256_set1_ps(q.fogColor[ch])));
+        }
+    }
+    __m256i old = _mm256_setzero_si256();
+    if (q.blend != FusedBlend::Off) old = _mm256_setr_m128i(loadQuad(target, qa), loadQuad(target, qb));
+    const __m256i pixel = shade(q, c, old);
+    storeQuad(target, qa, _mm256_castsi256_si128(pixel));
+    storeQuad(target, qb, _mm256_extracti128_si256(pixel, 1));
+}
+
+// Covers and depth-tests the triangle's quads two at a time (lanes TL, TR,
+// BL, BR of each), writing depth at once; the quads with pixels left are
+// shaded in pairs, whatever their position, so that no register carries an
+// empty quad (most vectors of small triangles had one).
 template <FusedDepth D, bool kPerspective>
 void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
-    const FusedQuadShading& q = *t.quads;
     const __m256i laneX = _mm256_setr_epi32(0, 1, 0, 1, 2, 3, 2, 3);
     const __m256i laneY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
     __m256i offsets[3];
@@ -240,36 +322,49 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
-    const __m256 one = _mm256_set1_ps(1.0f);
+    Quad pending{0, 0, 0};
+    auto emit = [&](const Quad& quad) {
+        if (pending.bits == 0) {
+            pending = quad;
+            return;
+        }
+        shadeQuads<kPerspective>(target, t, pending, quad);
+        pending.bits = 0;
+    };
+    // Edge values stepped in registers: FusedFill::triangle checked that
+    // every lane's value fits in 32 bits.
+    __m256i rowEdge[3], rowStep[3], columnStep[3];
+    for (uint32_t e = 0; e < t.edgeCount; ++e) {
+        const int64_t v = t.edgeC[e] + int64_t(t.edgeDx[e]) * y0 - int64_t(t.edgeDy[e]) * x0;
+        rowEdge[e] = _mm256_add_epi32(_mm256_set1_epi32(int32_t(v)), offsets[e]);
+        rowStep[e] = _mm256_set1_epi32(int32_t(uint32_t(t.edgeDx[e]) * 2u));
+        columnStep[e] = _mm256_set1_epi32(int32_t(uint32_t(t.edgeDy[e]) * 4u));
+    }
     for (int32_t qy = y0; qy < t.bottom; qy += 2) {
         const __m256i y = _mm256_add_epi32(_mm256_set1_epi32(qy), laneY);
         const __m256i rows = _mm256_and_si256(_mm256_cmpgt_epi32(y, top), _mm256_cmpgt_epi32(bottom, y));
-        const __m256 fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0));
-        int64_t f[3];
+        [[maybe_unused]] __m256 fy;
+        if constexpr (D != FusedDepth::None) fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0));
+        __m256i edge[3];
         for (uint32_t e = 0; e < t.edgeCount; ++e) {
-            f[e] = t.edgeC[e] + int64_t(t.edgeDx[e]) * qy - int64_t(t.edgeDy[e]) * x0;
+            edge[e] = rowEdge[e];
+            rowEdge[e] = _mm256_add_epi32(rowEdge[e], rowStep[e]);
         }
-        uint8_t* colorRow = target.color + size_t(qy) * target.pitch;
         uint8_t* depthRow = D != FusedDepth::None ? target.depth + size_t(qy) * target.depthPitch : nullptr;
         for (int32_t qx = x0; qx < t.right; qx += 4) {
             const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(qx), laneX);
             const __m256i inRect =
                 _mm256_and_si256(rows, _mm256_and_si256(_mm256_cmpgt_epi32(x, left), _mm256_cmpgt_epi32(right, x)));
-            // An edge value clamped as the rasteriser's clampEdge: the sign
-            // of value + lane offset is exact.
             __m256i outside = _mm256_setzero_si256();
             for (uint32_t e = 0; e < t.edgeCount; ++e) {
-                constexpr int64_t kLimit = int64_t(1) << 30;
-                const int64_t v = f[e] < -kLimit ? -kLimit : (f[e] > kLimit ? kLimit : f[e]);
-                outside = _mm256_or_si256(outside, _mm256_add_epi32(_mm256_set1_epi32(int32_t(v)), offsets[e]));
-                f[e] -= int64_t(t.edgeDy[e]) * 4;
+                outside = _mm256_or_si256(outside, edge[e]);
+                edge[e] = _mm256_sub_epi32(edge[e], columnStep[e]);
             }
             __m256i pass = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), inRect);
             if (_mm256_testz_si256(pass, pass)) continue;
-            const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
-            uint8_t* colorAt = colorRow + size_t(qx) * 4;
 
             if constexpr (D != FusedDepth::None) {
+                const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
                 uint8_t* depthAt = depthRow + size_t(qx) * 4;
                 const __m256i stored = load2(depthAt, target.depthPitch, inRect);
                 const __m256i z = quantizeDepth24(plane8(t.depth, fx, fy));
@@ -285,48 +380,12 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
                     store2(depthAt, target.depthPitch, pass, written);
                 }
             }
-            const int written = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
-
-            __m256 w = one;
-            if constexpr (kPerspective) w = _mm256_div_ps(one, plane8(t.rhw, fx, fy));
-            auto attribute = [&](const FusedPlane& p, bool smooth) {
-                const __m256 a = plane8(p, fx, fy);
-                return kPerspective && smooth ? _mm256_mul_ps(a, w) : a;
-            };
-            __m256 c[4];
-            __m256 tex[4];
-            sample(q.stage[0], written, attribute(t.uv[0], true), attribute(t.uv[1], true), tex);
-            // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product
-            // of the alphas the alpha operation reads (saturated by the output).
-            for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
-            const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
-            c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one,
-                                 target.texture.diffuseAlpha ? diffuseAlpha : one);
-            if (q.secondStage) {
-                sample(q.stage[1], written, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
-                for (unsigned ch = 0; ch < 3; ++ch) {
-                    const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
-                    c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
-                }
-            }
-            if (q.specular) {
-                // MINPS then MAXPS, as pixel_shading.cpp (NaN reads 1).
-                for (unsigned ch = 0; ch < 3; ++ch) {
-                    const __m256 sum = _mm256_add_ps(c[ch], attribute(t.specular[ch], t.specularSmooth[ch]));
-                    c[ch] = _mm256_max_ps(_mm256_min_ps(sum, one), _mm256_setzero_ps());
-                }
-            }
-            if (q.fog) {
-                const __m256 k = sat8(attribute(t.fog, t.fogSmooth));
-                const __m256 rest = _mm256_sub_ps(one, k);
-                for (unsigned ch = 0; ch < 3; ++ch) {
-                    c[ch] = _mm256_add_ps(_mm256_mul_ps(k, c[ch]), _mm256_mul_ps(rest, _mm256_set1_ps(q.fogColor[ch])));
-                }
-            }
-            const __m256i old = q.blend != FusedBlend::Off ? load2(colorAt, target.pitch, pass) : _mm256_setzero_si256();
-            store2(colorAt, target.pitch, pass, shade(q, c, old));
+            const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
+            if (bits & 0x0F) emit(Quad{qx, qy, bits & 0x0F});
+            if (bits & 0xF0) emit(Quad{qx + 2, qy, bits >> 4});
         }
     }
+    if (pending.bits != 0) shadeQuads<kPerspective>(target, t, pending, Quad{pending.x, pending.y, 0});
 }
 
 template <FusedDepth D>

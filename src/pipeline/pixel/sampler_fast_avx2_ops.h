@@ -57,7 +57,8 @@ inline void fetch8(const Level& l, __m256i x, __m256i y, __m256* c) {
 }
 
 template <bool ClampU, bool ClampV, bool Opaque>
-inline void filter8(const Level& l, bool linear, __m256 u, __m256 v, __m256* c) {
+// Always inlined: as a call its four results went through memory.
+__attribute__((always_inline)) inline void filter8(const Level& l, bool linear, __m256 u, __m256 v, __m256* c) {
     const __m256 x = _mm256_mul_ps(u, _mm256_set1_ps(float(l.width)));
     const __m256 y = _mm256_mul_ps(v, _mm256_set1_ps(float(l.height)));
     if (!linear) {
