@@ -78,15 +78,23 @@ inline __m256i encode8(__m256 f) {
     return _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(f, _mm256_set1_ps(255.0f)), _mm256_set1_ps(0.5f)));
 }
 
-// How one quad is filtered (sampleWide's QuadPlan, by level index).
+// How one quad is filtered (sampleWide's QuadPlan, by level index). The
+// fields the filters depend on are packed into one integer, so that the
+// two quads' plans compare in one instruction (comparing the separate
+// bytes stalled on store forwarding).
 struct Plan {
-    uint32_t level0, level1;
+    uint32_t key;  // level0 | level1 << 8 | linear << 16 | blend << 17 (level1 = level0 without blend)
     float fraction;
-    bool linear, blend;
-    bool operator==(const Plan& o) const {
-        return level0 == o.level0 && linear == o.linear && blend == o.blend && (!blend || level1 == o.level1);
-    }
+    uint32_t level0() const { return key & 0xFF; }
+    uint32_t level1() const { return (key >> 8) & 0xFF; }
+    bool linear() const { return (key >> 16) & 1; }
+    bool blend() const { return (key >> 17) & 1; }
 };
+
+inline Plan makePlan(uint32_t level0, uint32_t level1, float fraction, bool linear) {
+    const bool blend = level1 != level0 && fraction > 0.0f;
+    return {level0 | (blend ? level1 : level0) << 8 | uint32_t(linear) << 16 | uint32_t(blend) << 17, fraction};
+}
 
 // isotropicLods4 (texture_lod.cpp) on eight lanes: the polynomial log2,
 // 0.5 log2(major) + bias, bounded to [-64, 64].
@@ -126,25 +134,24 @@ inline uint32_t clampLevel(int32_t level, const FusedStageTexture& s) {
 
 // selectLevels4 and sampleWide's plan for one quad at `lod`.
 inline Plan planFor(const FusedStageTexture& s, float lod) {
-    if (!(lod > 0.0f)) return {s.firstLevel, s.firstLevel, 0.0f, s.magLinear, false};
-    Plan p{s.firstLevel, s.firstLevel, 0.0f, s.minLinear, false};
+    if (!(lod > 0.0f)) return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear);
     if (s.mipFilter == 1) {
-        p.level0 = p.level1 = clampLevel(floorScalar(lod + 0.5f), s);
-    } else if (s.mipFilter == 2) {
-        const int32_t base = floorScalar(lod);
-        p.level0 = clampLevel(base, s);
-        p.level1 = clampLevel(base + 1, s);
-        p.fraction = p.level0 == p.level1 ? 0.0f : lod - float(base);
+        const uint32_t level = clampLevel(floorScalar(lod + 0.5f), s);
+        return makePlan(level, level, 0.0f, s.minLinear);
     }
-    p.blend = p.level1 != p.level0 && p.fraction > 0.0f;
-    return p;
+    if (s.mipFilter == 2) {
+        const int32_t base = floorScalar(lod);
+        const uint32_t level0 = clampLevel(base, s), level1 = clampLevel(base + 1, s);
+        return makePlan(level0, level1, level0 == level1 ? 0.0f : lod - float(base), s.minLinear);
+    }
+    return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.minLinear);
 }
 
 // The plans of the two quads of (u, v) (chooseBatchLods' derivatives: top
 // right and bottom left minus top left, in level-0 texels).
 inline void plans(const FusedStageTexture& s, __m256 u, __m256 v, Plan (&out)[2]) {
     if (!s.needsLod) {
-        out[0] = out[1] = Plan{s.firstLevel, s.firstLevel, 0.0f, s.magLinear, false};
+        out[0] = out[1] = makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear);
         return;
     }
     const __m256i tl = _mm256_setr_epi32(0, 0, 0, 0, 4, 4, 4, 4);
@@ -165,11 +172,12 @@ inline void plans(const FusedStageTexture& s, __m256 u, __m256 v, Plan (&out)[2]
 }
 
 template <bool kClamp, bool kOpaque>
-inline void filterPlan(const FusedStageTexture& s, const Plan& a, const Plan& b, __m256 u, __m256 v, __m256* c) {
-    fast::filter8<kClamp, kClamp, kOpaque>(s.levels[a.level0], a.linear, u, v, c);
-    if (a.blend) {
+__attribute__((always_inline)) inline void filterPlan(const FusedStageTexture& s, const Plan& a, const Plan& b,
+                                                      __m256 u, __m256 v, __m256* c) {
+    fast::filter8<kClamp, kClamp, kOpaque>(s.levels[a.level0()], a.linear(), u, v, c);
+    if (a.blend()) {
         __m256 d[4];
-        fast::filter8<kClamp, kClamp, kOpaque>(s.levels[a.level1], a.linear, u, v, d);
+        fast::filter8<kClamp, kClamp, kOpaque>(s.levels[a.level1()], a.linear(), u, v, d);
         const __m256 f = _mm256_setr_m128(_mm_set1_ps(a.fraction), _mm_set1_ps(b.fraction));
         for (unsigned k = 0; k < 4; ++k) c[k] = fast::lerp8(c[k], d[k], f);
     }
@@ -179,10 +187,10 @@ inline void filterPlan(const FusedStageTexture& s, const Plan& a, const Plan& b,
 // agree, else each plan over both and the halves put together (the same
 // bits per lane). A quad without written pixels takes the other's plan.
 template <bool kClamp, bool kOpaque>
-inline void sampleQuads(const FusedStageTexture& s, Plan (&p)[2], int written, __m256 u, __m256 v, __m256* c) {
+__attribute__((always_inline)) inline void sampleQuads(const FusedStageTexture& s, Plan (&p)[2], int written, __m256 u, __m256 v, __m256* c) {
     if ((written & 0xF0) == 0) p[1] = p[0];
     if ((written & 0x0F) == 0) p[0] = p[1];
-    if (p[0] == p[1]) {
+    if (p[0].key == p[1].key) {
         filterPlan<kClamp, kOpaque>(s, p[0], p[1], u, v, c);
     } else {
         __m256 d[4];
