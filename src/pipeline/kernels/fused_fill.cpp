@@ -388,9 +388,12 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
         t.uv[uv] = FusedPlane{q.a, q.dadx, q.dady};
     }
     if (!byRows) {
-        for (unsigned uv = 0; uv < 2; ++uv) {
-            const raster::Plane& q = attributes[m_uv1Plane[uv] >= 0 ? m_uv1Plane[uv] : 0];
-            t.uv1[uv] = FusedPlane{q.a, q.dadx, q.dady};
+        // Only what the shading reads.
+        if (m_quadShading.secondStage) {
+            for (unsigned uv = 0; uv < 2; ++uv) {
+                const raster::Plane& q = attributes[m_uv1Plane[uv]];
+                t.uv1[uv] = FusedPlane{q.a, q.dadx, q.dady};
+            }
         }
         // Absent specular reads 0, absent fog 1 (fillBatchDefaults).
         auto plane = [&](int16_t smooth, int16_t flat, float absent, FusedPlane& out, bool& isSmooth) {
@@ -402,10 +405,10 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
                 out = FusedPlane{flat >= 0 ? attributes[flat].a : absent, 0.0f, 0.0f};
             }
         };
-        for (unsigned ch = 0; ch < 3; ++ch) {
+        for (unsigned ch = 0; m_quadShading.specular && ch < 3; ++ch) {
             plane(m_specularPlane[ch], m_specularFlat[ch], 0.0f, t.specular[ch], t.specularSmooth[ch]);
         }
-        plane(m_fogPlane, m_fogFlat, 1.0f, t.fog, t.fogSmooth);
+        if (m_quadShading.fog) plane(m_fogPlane, m_fogFlat, 1.0f, t.fog, t.fogSmooth);
         t.quads = &m_quadShading;
         t.left = r.left;
         t.right = r.right;

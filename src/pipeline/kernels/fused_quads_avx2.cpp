@@ -247,14 +247,14 @@ inline __m128i pairMask(int bits, int row) {
     return _mm_setr_epi32(-((bits >> (2 * row)) & 1), -((bits >> (2 * row + 1)) & 1), 0, 0);
 }
 
-inline __m128i loadQuad(const FusedTarget& target, const Quad& q) {
+inline __m128i loadQuad(const FusedTarget& target, Quad q) {
     const uint8_t* p = target.color + size_t(q.y) * target.pitch + size_t(q.x) * 4;
     const __m128i row0 = _mm_maskload_epi32(reinterpret_cast<const int*>(p), pairMask(q.bits, 0));
     const __m128i row1 = _mm_maskload_epi32(reinterpret_cast<const int*>(p + target.pitch), pairMask(q.bits, 1));
     return _mm_unpacklo_epi64(row0, row1);
 }
 
-inline void storeQuad(const FusedTarget& target, const Quad& q, __m128i v) {
+inline void storeQuad(const FusedTarget& target, Quad q, __m128i v) {
     uint8_t* p = target.color + size_t(q.y) * target.pitch + size_t(q.x) * 4;
     _mm_maskstore_epi32(reinterpret_cast<int*>(p), pairMask(q.bits, 0), v);
     _mm_maskstore_epi32(reinterpret_cast<int*>(p + target.pitch), pairMask(q.bits, 1), _mm_unpackhi_epi64(v, v));
@@ -263,7 +263,7 @@ inline void storeQuad(const FusedTarget& target, const Quad& q, __m128i v) {
 // Interpolation, level of detail, sampling, shading and output of two quads
 // of the triangle (b may repeat a with no bits: one quad).
 template <bool kPerspective>
-void shadeQuads(const FusedTarget& target, const FusedTriangle& t, const Quad& qa, const Quad& qb) {
+void shadeQuads(const FusedTarget& target, const FusedTriangle& t, Quad qa, Quad qb) {
     const FusedQuadShading& q = *t.quads;
     const __m256 one = _mm256_set1_ps(1.0f);
     const __m256i x = _mm256_setr_epi32(qa.x, qa.x + 1, qa.x, qa.x + 1, qb.x, qb.x + 1, qb.x, qb.x + 1);
@@ -330,14 +330,19 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
-    Quad pending{0, 0, 0};
-    auto emit = [&](const Quad& quad) {
-        if (pending.bits == 0) {
-            pending = quad;
+    // The quad waiting for a partner, as scalars (a struct copied through
+    // the stack stalled on store forwarding).
+    int32_t pendingX = 0, pendingY = 0;
+    int pendingBits = 0;
+    auto emit = [&](int32_t x, int32_t y, int bits) {
+        if (pendingBits == 0) {
+            pendingX = x;
+            pendingY = y;
+            pendingBits = bits;
             return;
         }
-        shadeQuads<kPerspective>(target, t, pending, quad);
-        pending.bits = 0;
+        shadeQuads<kPerspective>(target, t, Quad{pendingX, pendingY, pendingBits}, Quad{x, y, bits});
+        pendingBits = 0;
     };
     // Edge values stepped in registers: FusedFill::triangle checked that
     // every lane's value fits in 32 bits.
@@ -389,11 +394,13 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 }
             }
             const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
-            if (bits & 0x0F) emit(Quad{qx, qy, bits & 0x0F});
-            if (bits & 0xF0) emit(Quad{qx + 2, qy, bits >> 4});
+            if (bits & 0x0F) emit(qx, qy, bits & 0x0F);
+            if (bits & 0xF0) emit(qx + 2, qy, bits >> 4);
         }
     }
-    if (pending.bits != 0) shadeQuads<kPerspective>(target, t, pending, Quad{pending.x, pending.y, 0});
+    if (pendingBits != 0) {
+        shadeQuads<kPerspective>(target, t, Quad{pendingX, pendingY, pendingBits}, Quad{pendingX, pendingY, 0});
+    }
 }
 
 template <FusedDepth D>
