@@ -10,6 +10,7 @@
 #if defined(__AVX2__)
 #include <immintrin.h>
 
+#include <cstring>
 #include <limits>
 
 #include "pipeline/pixel/sampler_fast_avx2_ops.h"
@@ -171,44 +172,28 @@ inline void plans(const FusedStageTexture& s, __m256 u, __m256 v, Plan (&out)[2]
     out[1] = planFor(s, _mm_cvtss_f32(_mm256_extractf128_ps(lod, 1)));
 }
 
+// The fast sampler's wide kernel on lanes that share one plan's levels and
+// filter, each with its own quad's level fraction (the same operations per
+// lane as sampleWide's, so the same bits).
 template <bool kClamp, bool kOpaque>
-__attribute__((always_inline)) inline void filterPlan(const FusedStageTexture& s, const Plan& a, const Plan& b,
-                                                      __m256 u, __m256 v, __m256* c) {
-    fast::filter8<kClamp, kClamp, kOpaque>(s.levels[a.level0()], a.linear(), u, v, c);
-    if (a.blend()) {
+__attribute__((always_inline)) inline void filterPacked(const FusedStageTexture& s, Plan p, __m256 fraction,
+                                                        __m256 u, __m256 v, __m256* c) {
+    fast::filter8<kClamp, kClamp, kOpaque>(s.levels[p.level0()], p.linear(), u, v, c);
+    if (p.blend()) {
         __m256 d[4];
-        fast::filter8<kClamp, kClamp, kOpaque>(s.levels[a.level1()], a.linear(), u, v, d);
-        const __m256 f = _mm256_setr_m128(_mm_set1_ps(a.fraction), _mm_set1_ps(b.fraction));
-        for (unsigned k = 0; k < 4; ++k) c[k] = fast::lerp8(c[k], d[k], f);
-    }
-}
-
-// The fast sampler's wide kernel on two quads: one filter when their plans
-// agree, else each plan over both and the halves put together (the same
-// bits per lane). A quad without written pixels takes the other's plan.
-template <bool kClamp, bool kOpaque>
-__attribute__((always_inline)) inline void sampleQuads(const FusedStageTexture& s, Plan (&p)[2], int written, __m256 u, __m256 v, __m256* c) {
-    if ((written & 0xF0) == 0) p[1] = p[0];
-    if ((written & 0x0F) == 0) p[0] = p[1];
-    if (p[0].key == p[1].key) {
-        filterPlan<kClamp, kOpaque>(s, p[0], p[1], u, v, c);
-    } else {
-        __m256 d[4];
-        filterPlan<kClamp, kOpaque>(s, p[0], p[0], u, v, c);
-        filterPlan<kClamp, kOpaque>(s, p[1], p[1], u, v, d);
-        for (unsigned k = 0; k < 4; ++k) c[k] = _mm256_blend_ps(c[k], d[k], 0xF0);
+        fast::filter8<kClamp, kClamp, kOpaque>(s.levels[p.level1()], p.linear(), u, v, d);
+        for (unsigned k = 0; k < 4; ++k) c[k] = fast::lerp8(c[k], d[k], fraction);
     }
     const __m256 scale = _mm256_set1_ps(1.0f / 255.0f);
     for (unsigned k = 0; k < 4; ++k) c[k] = _mm256_mul_ps(c[k], scale);
 }
 
-inline void sample(const FusedStageTexture& s, int written, __m256 u, __m256 v, __m256* c) {
-    Plan p[2];
-    plans(s, u, v, p);
+inline void sample(const FusedStageTexture& s, Plan p, __m256 fraction, __m256 u, __m256 v, __m256* c) {
     if (s.clamp) {
-        s.opaque ? sampleQuads<true, true>(s, p, written, u, v, c) : sampleQuads<true, false>(s, p, written, u, v, c);
+        s.opaque ? filterPacked<true, true>(s, p, fraction, u, v, c) : filterPacked<true, false>(s, p, fraction, u, v, c);
     } else {
-        s.opaque ? sampleQuads<false, true>(s, p, written, u, v, c) : sampleQuads<false, false>(s, p, written, u, v, c);
+        s.opaque ? filterPacked<false, true>(s, p, fraction, u, v, c)
+                 : filterPacked<false, false>(s, p, fraction, u, v, c);
     }
 }
 
@@ -235,59 +220,58 @@ inline __m256i shade(const FusedQuadShading& q, const __m256 (&c)[4], __m256i ol
 template <FusedDepth D>
 constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
 
-// A quad with pixels to write: its top-left pixel and its lane bits (TL,
-// TR, BL, BR).
-struct Quad {
-    int32_t x, y;
-    int bits;
+// The covered pixels that passed the depth test, queued until a register
+// of them is full: each with its quad's level fractions; all with the same
+// plans (a pixel of another plan flushes the queue first).
+struct PixelQueue {
+    alignas(32) int32_t x[16], y[16];
+    alignas(32) float fraction0[16], fraction1[16];
+    Plan plan0, plan1;
+    unsigned count = 0;
 };
 
-// Two pixels of row `row` (0 or 1) of a quad, as lanes 0 and 1.
-inline __m128i pairMask(int bits, int row) {
-    return _mm_setr_epi32(-((bits >> (2 * row)) & 1), -((bits >> (2 * row + 1)) & 1), 0, 0);
-}
-
-inline __m128i loadQuad(const FusedTarget& target, Quad q) {
-    const uint8_t* p = target.color + size_t(q.y) * target.pitch + size_t(q.x) * 4;
-    const __m128i row0 = _mm_maskload_epi32(reinterpret_cast<const int*>(p), pairMask(q.bits, 0));
-    const __m128i row1 = _mm_maskload_epi32(reinterpret_cast<const int*>(p + target.pitch), pairMask(q.bits, 1));
-    return _mm_unpacklo_epi64(row0, row1);
-}
-
-inline void storeQuad(const FusedTarget& target, Quad q, __m128i v) {
-    uint8_t* p = target.color + size_t(q.y) * target.pitch + size_t(q.x) * 4;
-    _mm_maskstore_epi32(reinterpret_cast<int*>(p), pairMask(q.bits, 0), v);
-    _mm_maskstore_epi32(reinterpret_cast<int*>(p + target.pitch), pairMask(q.bits, 1), _mm_unpackhi_epi64(v, v));
-}
-
-// Interpolation, level of detail, sampling, shading and output of two quads
-// of the triangle (b may repeat a with no bits: one quad).
 template <bool kPerspective>
-void shadeQuads(const FusedTarget& target, const FusedTriangle& t, Quad qa, Quad qb) {
-    const FusedQuadShading& q = *t.quads;
-    const __m256 one = _mm256_set1_ps(1.0f);
-    const __m256i x = _mm256_setr_epi32(qa.x, qa.x + 1, qa.x, qa.x + 1, qb.x, qb.x + 1, qb.x, qb.x + 1);
-    const __m256i y = _mm256_setr_epi32(qa.y, qa.y, qa.y + 1, qa.y + 1, qb.y, qb.y, qb.y + 1, qb.y + 1);
-    const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
-    const __m256 fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0));
-    const int written = qa.bits | qb.bits << 4;
-
-    __m256 w = one;
-    if constexpr (kPerspective) w = _mm256_div_ps(one, plane8(t.rhw, fx, fy));
-    auto attribute = [&](const FusedPlane& p, bool smooth) {
+struct Interpolation {
+    __m256 fx, fy, w;
+    Interpolation(const FusedTriangle& t, __m256i x, __m256i y)
+        : fx(_mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0))),
+          fy(_mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0))), w(_mm256_set1_ps(1.0f)) {
+        if constexpr (kPerspective) w = _mm256_div_ps(w, plane8(t.rhw, fx, fy));
+    }
+    __m256 operator()(const FusedPlane& p, bool smooth) const {
         const __m256 a = plane8(p, fx, fy);
         return kPerspective && smooth ? _mm256_mul_ps(a, w) : a;
-    };
+    }
+};
+
+// Interpolation, sampling, shading and output of the first n (1..8)
+// queued pixels; the rest move to the front.
+template <bool kPerspective>
+void shadePixels(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, unsigned n) {
+    const FusedQuadShading& q = *t.quads;
+    const __m256 one = _mm256_set1_ps(1.0f);
+    // Lanes past n repeat pixel 0 (computed, never written).
+    for (unsigned k = n; k < 8; ++k) {
+        queue.x[k] = queue.x[0];
+        queue.y[k] = queue.y[0];
+        queue.fraction0[k] = queue.fraction0[0];
+        queue.fraction1[k] = queue.fraction1[0];
+    }
+    const __m256i x = _mm256_load_si256(reinterpret_cast<const __m256i*>(queue.x));
+    const __m256i y = _mm256_load_si256(reinterpret_cast<const __m256i*>(queue.y));
+    const Interpolation<kPerspective> attribute(t, x, y);
     __m256 c[4];
     __m256 tex[4];
-    sample(q.stage[0], written, attribute(t.uv[0], true), attribute(t.uv[1], true), tex);
+    sample(q.stage[0], queue.plan0, _mm256_load_ps(queue.fraction0), attribute(t.uv[0], true),
+           attribute(t.uv[1], true), tex);
     // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
     // alphas the alpha operation reads (saturated by the output).
     for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
     const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
     c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
     if (q.secondStage) {
-        sample(q.stage[1], written, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
+        sample(q.stage[1], queue.plan1, _mm256_load_ps(queue.fraction1), attribute(t.uv1[0], true),
+               attribute(t.uv1[1], true), tex);
         for (unsigned ch = 0; ch < 3; ++ch) {
             const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
             c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
@@ -307,11 +291,62 @@ void shadeQuads(const FusedTarget& target, const FusedTriangle& t, Quad qa, Quad
             c[ch] = _mm256_add_ps(_mm256_mul_ps(k, c[ch]), _mm256_mul_ps(rest, _mm256_set1_ps(q.fogColor[ch])));
         }
     }
+    const __m256i offsets =
+        _mm256_add_epi32(_mm256_mullo_epi32(y, _mm256_set1_epi32(int32_t(target.pitch))), _mm256_slli_epi32(x, 2));
     __m256i old = _mm256_setzero_si256();
-    if (q.blend != FusedBlend::Off) old = _mm256_setr_m128i(loadQuad(target, qa), loadQuad(target, qb));
-    const __m256i pixel = shade(q, c, old);
-    storeQuad(target, qa, _mm256_castsi256_si128(pixel));
-    storeQuad(target, qb, _mm256_extracti128_si256(pixel, 1));
+    if (q.blend != FusedBlend::Off) {
+        const __m256i valid = _mm256_cmpgt_epi32(_mm256_set1_epi32(int32_t(n)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+        old = _mm256_mask_i32gather_epi32(old, reinterpret_cast<const int*>(target.color), offsets, valid, 1);
+    }
+    alignas(32) uint32_t pixels[8];
+    alignas(32) int32_t at[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(pixels), shade(q, c, old));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(at), offsets);
+    for (unsigned k = 0; k < n; ++k) std::memcpy(target.color + uint32_t(at[k]), &pixels[k], 4);
+    queue.count -= n;
+    for (unsigned k = 0; k < queue.count; ++k) {
+        queue.x[k] = queue.x[n + k];
+        queue.y[k] = queue.y[n + k];
+        queue.fraction0[k] = queue.fraction0[n + k];
+        queue.fraction1[k] = queue.fraction1[n + k];
+    }
+}
+
+// The level-of-detail plans of two quads (lanes TL, TR, BL, BR of each at x,
+// y) and their pixels in `bits` (4 per quad) into the queue.
+template <bool kPerspective>
+void queueQuads(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, __m256i x, __m256i y,
+                int bits) {
+    const FusedQuadShading& q = *t.quads;
+    const Interpolation<kPerspective> attribute(t, x, y);
+    Plan p0[2], p1[2];
+    plans(q.stage[0], attribute(t.uv[0], true), attribute(t.uv[1], true), p0);
+    if (q.secondStage) {
+        plans(q.stage[1], attribute(t.uv1[0], true), attribute(t.uv1[1], true), p1);
+    } else {
+        p1[0] = p1[1] = Plan{0, 0.0f};
+    }
+    alignas(32) int32_t xs[8], ys[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(xs), x);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(ys), y);
+    for (unsigned h = 0; h < 2; ++h) {
+        const int quadBits = (bits >> (4 * h)) & 0xF;
+        if (quadBits == 0) continue;
+        if (queue.count != 0 && (p0[h].key != queue.plan0.key || p1[h].key != queue.plan1.key)) {
+            while (queue.count != 0) shadePixels<kPerspective>(target, t, queue, queue.count < 8 ? queue.count : 8);
+        }
+        queue.plan0 = p0[h];
+        queue.plan1 = p1[h];
+        for (unsigned i = 0; i < 4; ++i) {
+            if (!((quadBits >> i) & 1)) continue;
+            queue.x[queue.count] = xs[4 * h + i];
+            queue.y[queue.count] = ys[4 * h + i];
+            queue.fraction0[queue.count] = p0[h].fraction;
+            queue.fraction1[queue.count] = p1[h].fraction;
+            ++queue.count;
+        }
+        if (queue.count >= 8) shadePixels<kPerspective>(target, t, queue, 8);
+    }
 }
 
 // Covers and depth-tests the triangle's quads two at a time (lanes TL, TR,
@@ -330,19 +365,25 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
-    // The quad waiting for a partner, as scalars (a struct copied through
-    // the stack stalled on store forwarding).
-    int32_t pendingX = 0, pendingY = 0;
-    int pendingBits = 0;
-    auto emit = [&](int32_t x, int32_t y, int bits) {
-        if (pendingBits == 0) {
-            pendingX = x;
-            pendingY = y;
-            pendingBits = bits;
+    PixelQueue queue;
+    // Two quads waiting for their plans (the level of detail takes two at once).
+    __m256i waitingX = _mm256_setzero_si256(), waitingY = _mm256_setzero_si256();
+    int waitingBits = 0;
+    auto emit = [&](__m256i x, __m256i y, int bits) {
+        if (waitingBits == 0 && (bits & 0xF0) == 0) {
+            waitingX = x;
+            waitingY = y;
+            waitingBits = bits;
             return;
         }
-        shadeQuads<kPerspective>(target, t, Quad{pendingX, pendingY, pendingBits}, Quad{x, y, bits});
-        pendingBits = 0;
+        if (waitingBits != 0 && (bits & 0xF0) == 0) {
+            // Two quads with pixels in their lower halves: one register.
+            queueQuads<kPerspective>(target, t, queue, _mm256_permute2x128_si256(waitingX, x, 0x20),
+                                     _mm256_permute2x128_si256(waitingY, y, 0x20), waitingBits | bits << 4);
+            waitingBits = 0;
+            return;
+        }
+        queueQuads<kPerspective>(target, t, queue, x, y, bits);
     };
     // Edge values stepped in registers: FusedFill::triangle checked that
     // every lane's value fits in 32 bits.
@@ -394,13 +435,16 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 }
             }
             const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
-            if (bits & 0x0F) emit(qx, qy, bits & 0x0F);
-            if (bits & 0xF0) emit(qx + 2, qy, bits >> 4);
+            if ((bits & 0x0F) == 0) {
+                // Only the second quad: moved to the lower half.
+                emit(_mm256_permute2x128_si256(x, x, 0x11), _mm256_permute2x128_si256(y, y, 0x11), bits >> 4);
+            } else {
+                emit(x, y, bits);
+            }
         }
     }
-    if (pendingBits != 0) {
-        shadeQuads<kPerspective>(target, t, Quad{pendingX, pendingY, pendingBits}, Quad{pendingX, pendingY, 0});
-    }
+    if (waitingBits != 0) queueQuads<kPerspective>(target, t, queue, waitingX, waitingY, waitingBits);
+    while (queue.count != 0) shadePixels<kPerspective>(target, t, queue, queue.count < 8 ? queue.count : 8);
 }
 
 template <FusedDepth D>
