@@ -129,6 +129,16 @@ bool modulatesTexture(const PixelState& pixel, FusedTexture& texture) {
            pixel.stages[1].colorOp == TextureOp::Disable && modulatesStage0(pixel.stages[0], texture);
 }
 
+// The most and least detailed levels a stage samples, as makeSamplerBinding
+// sets them (without building a whole binding: its level table is zeroed).
+struct LevelRange {
+    uint32_t first, last;
+};
+LevelRange levelRange(const TextureStage& stage) {
+    const uint32_t last = stage.texture->levelCount - 1;
+    return {std::min(stage.sampler.maxMipLevel, last), last};
+}
+
 bool isPowerOfTwo(uint32_t v) { return v != 0 && (v & (v - 1)) == 0; }
 
 // The sampler states whose fast-sampler path is one level without a level
@@ -143,15 +153,14 @@ bool fusedSampler(const TextureStage& stage, FusedTexture& texture, FusedKey& ke
     }
     const format::Format f = t->format->format;
     if (f != format::Format::A8R8G8B8 && f != format::Format::X8R8G8B8) return false;
-    const SamplerBinding binding = makeSamplerBinding(stage);
-    const SamplerState& st = binding.state;
+    const SamplerState& st = stage.sampler;
     if (st.mipFilter != MipFilter::None || st.minFilter == TextureFilter::Anisotropic ||
         (st.magFilter == TextureFilter::Point) != (st.minFilter == TextureFilter::Point) ||
         st.addressU != st.addressV ||
         (st.addressU != AddressMode::Wrap && st.addressU != AddressMode::Clamp)) {
         return false;
     }
-    const TextureLevel& level = t->level(0, binding.firstLevel);
+    const TextureLevel& level = t->level(0, levelRange(stage).first);
     key.clamp = st.addressU == AddressMode::Clamp;
     if (!key.clamp && (!isPowerOfTwo(level.width) || !isPowerOfTwo(level.height))) return false;
     key.filter = st.magFilter == TextureFilter::Point ? FusedFilter::Point : FusedFilter::Linear;
@@ -187,8 +196,7 @@ bool quadSampler(const TextureStage& stage, FusedStageTexture& out) {
     }
     const format::Format f = t->format->format;
     if (f != format::Format::A8R8G8B8 && f != format::Format::X8R8G8B8) return false;
-    const SamplerBinding binding = makeSamplerBinding(stage);
-    const SamplerState& st = binding.state;
+    const SamplerState& st = stage.sampler;
     if (st.minFilter == TextureFilter::Anisotropic || st.addressU != st.addressV ||
         (st.addressU != AddressMode::Wrap && st.addressU != AddressMode::Clamp)) {
         return false;
@@ -197,8 +205,9 @@ bool quadSampler(const TextureStage& stage, FusedStageTexture& out) {
         const TextureLevel& l = t->level(0, i);
         out.levels[i] = {l.bits(), l.pitch, int32_t(l.width), int32_t(l.height), maskOf(l.width), maskOf(l.height)};
     }
-    out.firstLevel = binding.firstLevel;
-    out.lastLevel = binding.lastLevel;
+    const LevelRange range = levelRange(stage);
+    out.firstLevel = range.first;
+    out.lastLevel = range.last;
     out.width0 = float(t->level(0, 0).width);
     out.height0 = float(t->level(0, 0).height);
     out.lodBias = st.lodBias;
@@ -259,7 +268,11 @@ bool cpuSupports(FusedIsa isa) {
 std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::DrawInterpolation& interpolation,
                                            bool reference) {
     if (reference || draw.pixel.genericKernels || draw.raster.samples != 1) return std::nullopt;
-    FusedFill f;
+    // Built in place: the object holds the quad kernels' level tables (about
+    // 1 KB), which a copy per draw would move again.
+    std::optional<FusedFill> chosen;
+    chosen.emplace();
+    FusedFill& f = *chosen;
     const bool untextured = shadesDiffuse(draw.pixel);
     // Textured: the row kernels for one level without mipmapping, the quad
     // kernels (AVX2) for what they shade; both where both fit.
@@ -322,7 +335,7 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
                                               : FusedIsa::Sse2;
     if (rows && cpuSupports(f.m_isa)) f.m_kernels = kernelsFor(f.m_isa, f.m_key);
     if (!f.m_kernels.affine && !f.m_quadKernels.affine) return std::nullopt;
-    return f;
+    return chosen;
 }
 
 bool FusedFill::useIsa(FusedIsa isa) {

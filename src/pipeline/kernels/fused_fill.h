@@ -52,8 +52,11 @@ public:
     FusedIsa isa() const { return m_isa; }
     bool useIsa(FusedIsa isa);
 
-private:
+    // A fill without kernels (declines every triangle); choose builds on it
+    // in place.
     FusedFill() = default;
+
+private:
 
     FusedTarget m_target{};
     FusedKernelPair m_kernels{};      // the row kernels, or none (quad kernels only)
