@@ -220,15 +220,33 @@ inline __m256i shade(const FusedQuadShading& q, const __m256 (&c)[4], __m256i ol
 template <FusedDepth D>
 constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
 
-// The covered pixels that passed the depth test, queued until a register
-// of them is full: each with its quad's level fractions; all with the same
+// The covered pixels that passed the depth test, queued in registers until
+// eight are there: each with its quad's level fractions; all with the same
 // plans (a pixel of another plan flushes the queue first).
 struct PixelQueue {
-    alignas(32) int32_t x[16], y[16];
-    alignas(32) float fraction0[16], fraction1[16];
+    __m256i x, y;
+    __m256 fraction0, fraction1;
     Plan plan0, plan1;
-    unsigned count = 0;
+    unsigned count;
 };
+
+// Per 8-bit lane mask, the lanes that are set, first to last, as 3-bit
+// indices in nibbles (lane k of the result takes nibble k).
+constexpr uint32_t compressIndices(unsigned mask) {
+    uint32_t indices = 0;
+    unsigned n = 0;
+    for (unsigned i = 0; i < 8; ++i) {
+        if ((mask >> i) & 1) indices |= i << (4 * n++);
+    }
+    return indices;
+}
+struct CompressTable {
+    uint32_t indices[256];
+    constexpr CompressTable() : indices{} {
+        for (unsigned m = 0; m < 256; ++m) indices[m] = compressIndices(m);
+    }
+};
+constexpr CompressTable kCompress;
 
 template <bool kPerspective>
 struct Interpolation {
@@ -245,33 +263,24 @@ struct Interpolation {
 };
 
 // Interpolation, sampling, shading and output of the first n (1..8)
-// queued pixels; the rest move to the front.
+// pixels of x, y (the other lanes hold earlier pixels of the triangle:
+// computed, never written).
 template <bool kPerspective>
-void shadePixels(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, unsigned n) {
+void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, __m256i x, __m256i y,
+                 __m256 fraction0, __m256 fraction1, unsigned n) {
     const FusedQuadShading& q = *t.quads;
     const __m256 one = _mm256_set1_ps(1.0f);
-    // Lanes past n repeat pixel 0 (computed, never written).
-    for (unsigned k = n; k < 8; ++k) {
-        queue.x[k] = queue.x[0];
-        queue.y[k] = queue.y[0];
-        queue.fraction0[k] = queue.fraction0[0];
-        queue.fraction1[k] = queue.fraction1[0];
-    }
-    const __m256i x = _mm256_load_si256(reinterpret_cast<const __m256i*>(queue.x));
-    const __m256i y = _mm256_load_si256(reinterpret_cast<const __m256i*>(queue.y));
     const Interpolation<kPerspective> attribute(t, x, y);
     __m256 c[4];
     __m256 tex[4];
-    sample(q.stage[0], queue.plan0, _mm256_load_ps(queue.fraction0), attribute(t.uv[0], true),
-           attribute(t.uv[1], true), tex);
+    sample(q.stage[0], queue.plan0, fraction0, attribute(t.uv[0], true), attribute(t.uv[1], true), tex);
     // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
     // alphas the alpha operation reads (saturated by the output).
     for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
     const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
     c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
     if (q.secondStage) {
-        sample(q.stage[1], queue.plan1, _mm256_load_ps(queue.fraction1), attribute(t.uv1[0], true),
-               attribute(t.uv1[1], true), tex);
+        sample(q.stage[1], queue.plan1, fraction1, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
         for (unsigned ch = 0; ch < 3; ++ch) {
             const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
             c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
@@ -303,12 +312,50 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, PixelQueue& 
     _mm256_store_si256(reinterpret_cast<__m256i*>(pixels), shade(q, c, old));
     _mm256_store_si256(reinterpret_cast<__m256i*>(at), offsets);
     for (unsigned k = 0; k < n; ++k) std::memcpy(target.color + uint32_t(at[k]), &pixels[k], 4);
-    queue.count -= n;
-    for (unsigned k = 0; k < queue.count; ++k) {
-        queue.x[k] = queue.x[n + k];
-        queue.y[k] = queue.y[n + k];
-        queue.fraction0[k] = queue.fraction0[n + k];
-        queue.fraction1[k] = queue.fraction1[n + k];
+}
+
+template <bool kPerspective>
+void flush(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue) {
+    if (queue.count != 0) {
+        shadePixels<kPerspective>(target, t, queue, queue.x, queue.y, queue.fraction0, queue.fraction1, queue.count);
+    }
+    queue.count = 0;
+}
+
+// Appends the lanes `bits` of x, y and the fractions to the queue (whose
+// plans they have): compressed to the front and rotated behind the queued
+// lanes in one permutation, a full register shaded at once.
+template <bool kPerspective>
+void push(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, __m256i x, __m256i y,
+          __m256 fraction0, __m256 fraction1, int bits) {
+    const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256i seven = _mm256_set1_epi32(7);
+    const __m256i compress = _mm256_and_si256(
+        _mm256_srlv_epi32(_mm256_set1_epi32(int32_t(kCompress.indices[bits])), _mm256_slli_epi32(lanes, 2)), seven);
+    const __m256i count = _mm256_set1_epi32(int32_t(queue.count));
+    const __m256i index =
+        _mm256_permutevar8x32_epi32(compress, _mm256_and_si256(_mm256_sub_epi32(lanes, count), seven));
+    const __m256i rx = _mm256_permutevar8x32_epi32(x, index), ry = _mm256_permutevar8x32_epi32(y, index);
+    const __m256 rf0 = _mm256_permutevar8x32_ps(fraction0, index), rf1 = _mm256_permutevar8x32_ps(fraction1, index);
+    const __m256i behind = _mm256_cmpgt_epi32(lanes, _mm256_sub_epi32(count, _mm256_set1_epi32(1)));
+    const __m256 mask = _mm256_castsi256_ps(behind);
+    const __m256i fx = _mm256_blendv_epi8(queue.x, rx, behind), fy = _mm256_blendv_epi8(queue.y, ry, behind);
+    const __m256 ff0 = _mm256_blendv_ps(queue.fraction0, rf0, mask), ff1 = _mm256_blendv_ps(queue.fraction1, rf1, mask);
+    const unsigned total = queue.count + unsigned(__builtin_popcount(unsigned(bits)));
+    if (total >= 8) {
+        shadePixels<kPerspective>(target, t, queue, fx, fy, ff0, ff1, 8);
+        // The lanes that did not fit are the rotated lanes in front.
+        queue.x = rx;
+        queue.y = ry;
+        queue.fraction0 = rf0;
+        queue.fraction1 = rf1;
+        queue.count = total - 8;
+    } else {
+        queue.x = fx;
+        queue.y = fy;
+        queue.fraction0 = ff0;
+        queue.fraction1 = ff1;
+        queue.count = total;
     }
 }
 
@@ -326,26 +373,21 @@ void queueQuads(const FusedTarget& target, const FusedTriangle& t, PixelQueue& q
     } else {
         p1[0] = p1[1] = Plan{0, 0.0f};
     }
-    alignas(32) int32_t xs[8], ys[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(xs), x);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(ys), y);
+    const __m256 fraction0 = _mm256_setr_m128(_mm_set1_ps(p0[0].fraction), _mm_set1_ps(p0[1].fraction));
+    const __m256 fraction1 = _mm256_setr_m128(_mm_set1_ps(p1[0].fraction), _mm_set1_ps(p1[1].fraction));
+    const bool same = p0[0].key == p0[1].key && p1[0].key == p1[1].key;
     for (unsigned h = 0; h < 2; ++h) {
-        const int quadBits = (bits >> (4 * h)) & 0xF;
-        if (quadBits == 0) continue;
-        if (queue.count != 0 && (p0[h].key != queue.plan0.key || p1[h].key != queue.plan1.key)) {
-            while (queue.count != 0) shadePixels<kPerspective>(target, t, queue, queue.count < 8 ? queue.count : 8);
+        // Both quads at once where they share their plans.
+        const int part = same ? bits : bits & (0x0F << (4 * h));
+        if (part == 0) continue;
+        const unsigned from = same ? ((bits & 0x0F) ? 0u : 1u) : h;
+        if (queue.count != 0 && (p0[from].key != queue.plan0.key || p1[from].key != queue.plan1.key)) {
+            flush<kPerspective>(target, t, queue);
         }
-        queue.plan0 = p0[h];
-        queue.plan1 = p1[h];
-        for (unsigned i = 0; i < 4; ++i) {
-            if (!((quadBits >> i) & 1)) continue;
-            queue.x[queue.count] = xs[4 * h + i];
-            queue.y[queue.count] = ys[4 * h + i];
-            queue.fraction0[queue.count] = p0[h].fraction;
-            queue.fraction1[queue.count] = p1[h].fraction;
-            ++queue.count;
-        }
-        if (queue.count >= 8) shadePixels<kPerspective>(target, t, queue, 8);
+        queue.plan0 = p0[from];
+        queue.plan1 = p1[from];
+        push<kPerspective>(target, t, queue, x, y, fraction0, fraction1, part);
+        if (same) break;
     }
 }
 
@@ -365,7 +407,8 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
-    PixelQueue queue;
+    PixelQueue queue{_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_ps(), _mm256_setzero_ps(),
+                     Plan{0, 0.0f}, Plan{0, 0.0f}, 0};
     // Two quads waiting for their plans (the level of detail takes two at once).
     __m256i waitingX = _mm256_setzero_si256(), waitingY = _mm256_setzero_si256();
     int waitingBits = 0;
@@ -444,7 +487,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
         }
     }
     if (waitingBits != 0) queueQuads<kPerspective>(target, t, queue, waitingX, waitingY, waitingBits);
-    while (queue.count != 0) shadePixels<kPerspective>(target, t, queue, queue.count < 8 ? queue.count : 8);
+    flush<kPerspective>(target, t, queue);
 }
 
 template <FusedDepth D>
