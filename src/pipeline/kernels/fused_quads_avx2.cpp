@@ -359,42 +359,55 @@ void push(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, 
     }
 }
 
-// The level-of-detail plans of two quads (lanes TL, TR, BL, BR of each at x,
-// y) and their pixels in `bits` (4 per quad) into the queue.
-template <bool kPerspective>
-void queueQuads(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, __m256i x, __m256i y,
-                int bits) {
-    const FusedQuadShading& q = *t.quads;
-    const Interpolation<kPerspective> attribute(t, x, y);
+// Two quads (lanes TL, TR, BL, BR of each at x, y) and their pixels (4 bits
+// per quad), and the level-of-detail plans of both stages.
+struct QuadPair {
+    __m256i x, y;
+    int bits;
     Plan p0[2], p1[2];
-    plans(q.stage[0], attribute(t.uv[0], true), attribute(t.uv[1], true), p0);
+};
+
+template <bool kPerspective>
+inline void planPair(const FusedTriangle& t, QuadPair& pair) {
+    const FusedQuadShading& q = *t.quads;
+    const Interpolation<kPerspective> attribute(t, pair.x, pair.y);
+    plans(q.stage[0], attribute(t.uv[0], true), attribute(t.uv[1], true), pair.p0);
     if (q.secondStage) {
-        plans(q.stage[1], attribute(t.uv1[0], true), attribute(t.uv1[1], true), p1);
+        plans(q.stage[1], attribute(t.uv1[0], true), attribute(t.uv1[1], true), pair.p1);
     } else {
-        p1[0] = p1[1] = Plan{0, 0.0f};
+        pair.p1[0] = pair.p1[1] = Plan{0, 0.0f};
     }
+}
+
+// The pair's pixels into the queue.
+template <bool kPerspective>
+void queuePair(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, const QuadPair& pair) {
+    const Plan(&p0)[2] = pair.p0;
+    const Plan(&p1)[2] = pair.p1;
     const __m256 fraction0 = _mm256_setr_m128(_mm_set1_ps(p0[0].fraction), _mm_set1_ps(p0[1].fraction));
     const __m256 fraction1 = _mm256_setr_m128(_mm_set1_ps(p1[0].fraction), _mm_set1_ps(p1[1].fraction));
     const bool same = p0[0].key == p0[1].key && p1[0].key == p1[1].key;
     for (unsigned h = 0; h < 2; ++h) {
         // Both quads at once where they share their plans.
-        const int part = same ? bits : bits & (0x0F << (4 * h));
+        const int part = same ? pair.bits : pair.bits & (0x0F << (4 * h));
         if (part == 0) continue;
-        const unsigned from = same ? ((bits & 0x0F) ? 0u : 1u) : h;
+        const unsigned from = same ? ((pair.bits & 0x0F) ? 0u : 1u) : h;
         if (queue.count != 0 && (p0[from].key != queue.plan0.key || p1[from].key != queue.plan1.key)) {
             flush<kPerspective>(target, t, queue);
         }
         queue.plan0 = p0[from];
         queue.plan1 = p1[from];
-        push<kPerspective>(target, t, queue, x, y, fraction0, fraction1, part);
+        push<kPerspective>(target, t, queue, pair.x, pair.y, fraction0, fraction1, part);
         if (same) break;
     }
 }
 
 // Covers and depth-tests the triangle's quads two at a time (lanes TL, TR,
-// BL, BR of each), writing depth at once; the quads with pixels left are
-// shaded in pairs, whatever their position, so that no register carries an
-// empty quad (most vectors of small triangles had one).
+// BL, BR of each), writing depth at once; the quads with pixels left go on
+// in pairs, whatever their position, and their covered pixels are shaded
+// packed (see PixelQueue). The levels of detail of up to four pairs are
+// taken back to back: each is a long dependent chain, and independent
+// chains overlap.
 template <FusedDepth D, bool kPerspective>
 void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const __m256i laneX = _mm256_setr_epi32(0, 1, 0, 1, 2, 3, 2, 3);
@@ -409,6 +422,20 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
     PixelQueue queue{_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_ps(), _mm256_setzero_ps(),
                      Plan{0, 0.0f}, Plan{0, 0.0f}, 0};
+    constexpr unsigned kPairs = 4;  // measured: 8 was slower (more state live)
+    QuadPair pairs[kPairs];
+    unsigned pairCount = 0;
+    auto drain = [&] {
+        for (unsigned i = 0; i < pairCount; ++i) planPair<kPerspective>(t, pairs[i]);
+        for (unsigned i = 0; i < pairCount; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
+        pairCount = 0;
+    };
+    auto add = [&](__m256i x, __m256i y, int bits) {
+        pairs[pairCount].x = x;
+        pairs[pairCount].y = y;
+        pairs[pairCount].bits = bits;
+        if (++pairCount == kPairs) drain();
+    };
     // Two quads waiting for their plans (the level of detail takes two at once).
     __m256i waitingX = _mm256_setzero_si256(), waitingY = _mm256_setzero_si256();
     int waitingBits = 0;
@@ -421,12 +448,12 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
         }
         if (waitingBits != 0 && (bits & 0xF0) == 0) {
             // Two quads with pixels in their lower halves: one register.
-            queueQuads<kPerspective>(target, t, queue, _mm256_permute2x128_si256(waitingX, x, 0x20),
-                                     _mm256_permute2x128_si256(waitingY, y, 0x20), waitingBits | bits << 4);
+            add(_mm256_permute2x128_si256(waitingX, x, 0x20), _mm256_permute2x128_si256(waitingY, y, 0x20),
+                waitingBits | bits << 4);
             waitingBits = 0;
             return;
         }
-        queueQuads<kPerspective>(target, t, queue, x, y, bits);
+        add(x, y, bits);
     };
     // Edge values stepped in registers: FusedFill::triangle checked that
     // every lane's value fits in 32 bits.
@@ -486,7 +513,8 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
             }
         }
     }
-    if (waitingBits != 0) queueQuads<kPerspective>(target, t, queue, waitingX, waitingY, waitingBits);
+    if (waitingBits != 0) add(waitingX, waitingY, waitingBits);
+    drain();
     flush<kPerspective>(target, t, queue);
 }
 
