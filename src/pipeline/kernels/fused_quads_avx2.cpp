@@ -1,10 +1,10 @@
 // The fused quad kernels (AVX2, built with -mavx2): a triangle's 2x2 quads,
 // two per register (lanes TL, TR, BL, BR of each), covered by the edge
-// functions, depth-tested first, then interpolated, the level of detail per
-// quad, filtered, shaded and written without a PixelBatch. Every step is the
-// batch path's arithmetic in its order (batch_interpolator_impl.h,
-// texture_lod.cpp, sampler_fast_avx2_ops.h, texture_combiner.cpp,
-// fog_blend.cpp, output_fast.cpp), so the bits are the batch path's.
+// functions and depth-tested, the level of detail per quad, then the covered
+// pixels packed eight to a register, filtered, shaded and written without a
+// PixelBatch. Every step is the batch path's arithmetic in its order
+// (batch_interpolator_impl.h, texture_lod.cpp, sampler_fast_avx2_ops.h,
+// texture_combiner.cpp, fog_blend.cpp, output_fast.cpp): the same bits.
 #include "pipeline/kernels/fused_fill_kernel.h"
 
 #if defined(__AVX2__)
