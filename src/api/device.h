@@ -24,12 +24,18 @@
 namespace d3d8cpu::pipeline {
 struct DrawCall;
 class DrawQueue;
+struct OutputState;
+struct RasterState;
 }
 
 namespace d3d8cpu::api {
 
 class Direct3D8;
 class SampledTextureCache;
+struct FrozenGeometry;
+struct FrozenOutput;
+struct FrozenPixel;
+struct FrozenState;
 class Surface;
 class SwapChain;
 class StateBlock;
@@ -270,6 +276,12 @@ private:
     // Geometry: streams (UP data copied), indices, vertex layout, vertex
     // processing and primitive state.
     void freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw) const;
+    void freezeGeometryState(FrozenGeometry& geometry) const;
+    // The last frozen state groups (frozen_state.h), made on first use; and
+    // what a Set* call calls with the groups (FrozenGroup bits) it may change,
+    // so that the next draw converts them again.
+    FrozenState& frozenState() const;
+    void stateChanged(unsigned groups);
 
     // Where a Set* call writes: the block being recorded, or the device.
     DeviceState& targetState();
@@ -278,9 +290,11 @@ private:
 
     // draw freezing: each fills its part of the frozen draw from m_state
     void freezePixel(pipeline::DrawCall& draw) const;  // device_freeze_pixel.cpp
+    void freezePixelState(FrozenPixel& pixel) const;
     // Render target, depth-stencil buffer, raster and output states
     // (device_freeze_output.cpp); false when the draw can change no pixel.
     bool freezeOutput(pipeline::DrawCall& draw) const;
+    bool freezeOutputState(pipeline::OutputState& output, pipeline::RasterState& raster) const;
 
     // lifetime
     Direct3D8& m_direct3d;
@@ -311,6 +325,7 @@ private:
     // the software renderer and its queue of frozen draws (made by the first
     // draw; shared_ptr so that this header needs no pipeline types)
     std::shared_ptr<pipeline::DrawQueue> m_renderer;
+    mutable std::unique_ptr<FrozenState> m_frozen;
     // Sampled views of the bound textures, reused from draw to draw.
     std::unique_ptr<SampledTextureCache> m_sampledTextures;
     // The UP draws' copies of the user arrays, taken round the ring and reused

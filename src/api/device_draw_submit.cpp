@@ -4,6 +4,7 @@
 // kernels). flushRendering waits for the queue and takes the draws' clip codes
 // into the device's clip status.
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/surface.h"
 #include "pipeline/draw_call.h"
 #include "pipeline/scene/draw_queue.h"
@@ -29,6 +30,15 @@ HRESULT Device::submitDraw(const DrawRequest& request) {
     m_renderTarget->contentsChanged(box);
     if (depthStencil) m_depthStencil->contentsChanged(box);
     return D3D_OK;
+}
+
+FrozenState& Device::frozenState() const {
+    if (!m_frozen) m_frozen = std::make_unique<FrozenState>();
+    return *m_frozen;
+}
+
+void Device::stateChanged(unsigned groups) {
+    if (m_frozen) m_frozen->changed |= groups;
 }
 
 void Device::flushRendering() {

@@ -9,6 +9,7 @@
 
 #include "api/buffers.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/vertex_input_layout.h"
 #include "pipeline/draw_call.h"
 
@@ -135,29 +136,20 @@ std::shared_ptr<std::vector<uint8_t>>& Device::nextUserCopy() const {
     return buffer;
 }
 
-namespace {
-
-}  // namespace
-
 void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw) const {
+    FrozenState& frozen = frozenState();
+    if (frozen.changed & kFrozenGeometry) {
+        freezeGeometryState(frozen.geometry);
+        frozen.geometry.version = frozen.nextVersion();
+        frozen.changed &= ~unsigned(kFrozenGeometry);
+    }
+    const FrozenGeometry& g = frozen.geometry;
     const DeviceState& st = m_state;
-    const auto rs = [&st](D3DRENDERSTATETYPE s) { return st.renderStates[s]; };
     GeometryInput& in = draw.input;
     in = GeometryInput{};
     in.primitiveType = primitiveType(request.primitiveType);
-    in.primitiveCount = request.primitiveCount;
-
-    // vertex layout: an FVF code, or a declaration-only vertex shader
-    bool layoutOk = false;
-    if (ShaderTable::isVertexShaderHandle(st.vertexShader)) {
-        const auto* shader = m_shaders.vertexShader(st.vertexShader);
-        // Programmable shaders run in the shader VM, which is not written yet.
-        if (shader && (*shader)->function.empty())
-            layoutOk = declarationInputLayout((*shader)->declaration.data(), (*shader)->declaration.size(), in.layout);
-    } else {
-        layoutOk = fvfInputLayout(st.vertexShader, in.layout);
-    }
-    if (!layoutOk) in.primitiveCount = 0;
+    in.primitiveCount = g.layoutOk ? request.primitiveCount : 0;
+    in.layout = g.layout;
 
     // streams
     if (request.userVertices) {
@@ -225,8 +217,33 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
         }
     }
 
+    // The state: copied only into a slot that does not hold this version.
+    if (draw.versions.geometry != g.version) {
+        draw.vertex = g.vertex;
+        draw.primitive = g.primitive;
+        draw.versions.geometry = g.version;
+    }
+}
+
+// The vertex layout (an FVF code, or a declaration-only vertex shader), every
+// transform, lighting, fog, texture coordinate, point size, clipping, culling
+// and viewport state, translated from the SDK's enums into the pipeline's.
+void Device::freezeGeometryState(FrozenGeometry& g) const {
+    const DeviceState& st = m_state;
+    const auto rs = [&st](D3DRENDERSTATETYPE s) { return st.renderStates[s]; };
+    g.layout = VertexInputLayout{};
+    g.layoutOk = false;
+    if (ShaderTable::isVertexShaderHandle(st.vertexShader)) {
+        const auto* shader = m_shaders.vertexShader(st.vertexShader);
+        // Programmable shaders run in the shader VM, which is not written yet.
+        if (shader && (*shader)->function.empty())
+            g.layoutOk = declarationInputLayout((*shader)->declaration.data(), (*shader)->declaration.size(), g.layout);
+    } else {
+        g.layoutOk = fvfInputLayout(st.vertexShader, g.layout);
+    }
+
     // vertex processing
-    VertexState& v = draw.vertex;
+    VertexState& v = g.vertex;
     v = VertexState{};
     v.vertexBlend = vertexBlend(rs(D3DRS_VERTEXBLEND));
     v.indexedVertexBlend = rs(D3DRS_INDEXEDVERTEXBLENDENABLE) != FALSE;
@@ -297,7 +314,7 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
     v.pointScaleC = asFloat(rs(D3DRS_POINTSCALE_C));
 
     // primitives
-    PrimitiveState& p = draw.primitive;
+    PrimitiveState& p = g.primitive;
     p = PrimitiveState{};
     const DWORD cull = rs(D3DRS_CULLMODE);
     p.cull = cull == D3DCULL_NONE ? CullMode::None : cull == D3DCULL_CW ? CullMode::Clockwise : CullMode::CounterClockwise;

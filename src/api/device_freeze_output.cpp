@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/surface.h"
 #include "api/surface_view.h"
 #include "pipeline/draw_call.h"
@@ -46,13 +47,48 @@ float wBufferScale(const D3DMATRIX& p) {
     return wFar > 0.0 && std::isfinite(wFar) ? float(1.0 / wFar) : 1.0f;
 }
 
+FrozenTarget frozenTarget(const Surface* surface) {
+    if (!surface) return {};
+    const SurfaceStorage storage = surface->storage();
+    return {surface, storage.memory.get(), storage.offset, storage.pitch};
+}
+
 }  // namespace
 
 bool Device::freezeOutput(pipeline::DrawCall& draw) const {
+    FrozenState& frozen = frozenState();
+    FrozenOutput& f = frozen.output;
+    // The frozen group holds the targets' memory, so an equal address is the same memory.
+    const FrozenTarget color = frozenTarget(m_renderTarget.get());
+    const FrozenTarget depth = frozenTarget(m_depthStencil.get());
+    if ((frozen.changed & kFrozenOutput) || color != f.color || depth != f.depth) {
+        f.output = pipeline::OutputState{};
+        f.raster = pipeline::RasterState{};
+        f.drawable = freezeOutputState(f.output, f.raster);
+        f.color = color;
+        f.depth = depth;
+        f.version = frozen.nextVersion();
+        frozen.changed &= ~unsigned(kFrozenOutput);
+    }
+    if (!f.drawable) return false;
+    if (draw.versions.output != f.version) {
+        draw.output = f.output;
+        draw.raster = f.raster;
+        draw.versions.output = f.version;
+    } else {
+        // The slot holds this version but let go of the targets when it was rendered.
+        draw.output.color.memory = f.output.color.memory;
+        draw.output.depthStencil.memory = f.output.depthStencil.memory;
+    }
+    return true;
+}
+
+// The targets' views and the render states of the output stage and the
+// rasteriser; false when a draw can change no pixel.
+bool Device::freezeOutputState(pipeline::OutputState& out, pipeline::RasterState& raster) const {
     const auto& rs = m_state.renderStates;
     Surface* target = m_renderTarget.get();
     if (!target) return false;
-    pipeline::OutputState& out = draw.output;
     out.color = surfaceView(*target);
     if (!out.color.format || !out.color.format->encodeFloat || !out.color.format->decodeFloat) return false;
 
@@ -106,7 +142,6 @@ bool Device::freezeOutput(pipeline::DrawCall& draw) const {
     out.dither = rs[D3DRS_DITHERENABLE] != FALSE;
     out.sampleMask = rs[D3DRS_MULTISAMPLEMASK];
 
-    pipeline::RasterState& raster = draw.raster;
     const D3DVIEWPORT8& vp = m_state.viewport;
     int32_t right = int32_t(std::min<uint64_t>(uint64_t(vp.X) + vp.Width, out.color.width));
     int32_t bottom = int32_t(std::min<uint64_t>(uint64_t(vp.Y) + vp.Height, out.color.height));

@@ -5,6 +5,7 @@
 
 #include "api/base_texture.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/sampled_texture_cache.h"
 #include "format/argb8.h"
 #include "pipeline/draw_call.h"
@@ -114,7 +115,46 @@ void passThroughWithoutTexture(pipeline::TextureOp& op, pipeline::StageArg (&arg
 }  // namespace
 
 void Device::freezePixel(pipeline::DrawCall& draw) const {
-    pipeline::PixelState& pixel = draw.pixel;
+    FrozenState& frozen = frozenState();
+    FrozenPixel& f = frozen.pixel;
+    // Converted again after a Set* call that can change it, when a texture
+    // before the cascade's end is bound, unbound, re-created (its sampled
+    // view) or SetLOD'd, and with a palette texture (the palette is copied per
+    // draw: SetPaletteEntries changes no state group).
+    bool convert = (frozen.changed & kFrozenPixel) != 0 || f.palette;
+    for (unsigned s = 0; s < f.activeStages && !convert; ++s) {
+        BaseTexture* bound = m_state.textures[s].get();
+        if (bound != f.bound[s]) {
+            convert = true;
+        } else if (bound) {
+            bound->prepareForDraw();  // a MANAGED texture brings its device copy up to date first
+            convert = m_sampledTextures->view(*bound).get() != f.views[s] || bound->lod() != f.lods[s];
+        }
+    }
+    if (convert) {
+        freezePixelState(f);
+        f.version = frozen.nextVersion();
+        frozen.changed &= ~unsigned(kFrozenPixel);
+    }
+    if (draw.versions.pixel != f.version) {
+        draw.pixel = f.pixel;
+        draw.versions.pixel = f.version;
+    } else {
+        // The slot holds this version but let go of its textures when it was rendered.
+        for (unsigned s = 0; s < f.activeStages; ++s) draw.pixel.stages[s].texture = f.pixel.stages[s].texture;
+    }
+}
+
+// The texture stage states, render states and bound textures pixel shading
+// reads, into f.pixel; f's record of the textures alongside.
+void Device::freezePixelState(FrozenPixel& f) const {
+    f.pixel = pipeline::PixelState{};
+    f.bound.fill(nullptr);
+    f.views.fill(nullptr);
+    f.lods.fill(0);
+    f.palette = false;
+    f.activeStages = pipeline::kMaxTextureStages;
+    pipeline::PixelState& pixel = f.pixel;
     const auto& rs = m_state.renderStates;
 
     pixel.textureFactor = format::rgbaFromArgb8(rs[D3DRS_TEXTUREFACTOR]);
@@ -176,8 +216,10 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
 
         stage.texture.reset();
         stage.palette.reset();
+        if (!cascadeEnded && stage.colorOp == pipeline::TextureOp::Disable) f.activeStages = s;
         cascadeEnded = cascadeEnded || stage.colorOp == pipeline::TextureOp::Disable;
         BaseTexture* bound = m_state.textures[s].get();
+        if (!cascadeEnded) f.bound[s] = bound;
         if (!bound && !cascadeEnded) {
             passThroughWithoutTexture(stage.colorOp, stage.colorArg);
             passThroughWithoutTexture(stage.alphaOp, stage.alphaArg);
@@ -186,6 +228,8 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
         // A MANAGED texture brings its device copy up to date first.
         bound->prepareForDraw();
         stage.texture = m_sampledTextures->view(*bound);
+        f.views[s] = stage.texture.get();
+        f.lods[s] = bound->lod();
         // SetLOD of a MANAGED texture and MAXMIPLEVEL both limit the most detailed level.
         sampler.maxMipLevel = std::max<DWORD>(sampler.maxMipLevel, bound->lod());
         if (stage.texture && isPaletteFormat(*stage.texture->format)) {
@@ -197,6 +241,7 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
                     (*palette)[i] = {entries[i].peRed, entries[i].peGreen, entries[i].peBlue, entries[i].peFlags};
             }
             stage.palette = std::move(palette);
+            f.palette = true;
         }
     }
 }

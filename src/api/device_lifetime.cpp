@@ -7,6 +7,7 @@
 #include "api/buffers.h"
 #include "api/caps.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/device_threads.h"
 #include "api/direct3d8.h"
 #include "api/sampled_texture_cache.h"

@@ -2,6 +2,7 @@
 // never set creates the default light first (reference §2.2, §2.9).
 #include "api/api_error.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/raw_value.h"
 #include "api/state_block.h"
 
@@ -30,6 +31,7 @@ HRESULT Device::SetLight(DWORD index, const D3DLIGHT8* light) {
     } else {
         m_state.lights[index].light = *light;
     }
+    stateChanged(kFrozenGeometry);
     return D3D_OK;
 }
 
@@ -53,6 +55,7 @@ HRESULT Device::LightEnable(DWORD Index, BOOL Enable) {
     auto [it, inserted] = m_state.lights.try_emplace(Index);
     if (inserted) it->second.light = defaultLight();
     it->second.enabled = Enable != FALSE;
+    stateChanged(kFrozenGeometry);
     return D3D_OK;
 }
 

@@ -8,6 +8,7 @@
 
 #include "api/api_error.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/shader_bytecode.h"
 #include "api/state_block.h"
 
@@ -100,6 +101,7 @@ HRESULT Device::SetVertexShader(DWORD Handle) {
     } else {
         loadDeclarationConstants(m_state, m_shaders, Handle);
     }
+    stateChanged(kFrozenAll);
     return D3D_OK;
 }
 
@@ -117,6 +119,7 @@ HRESULT Device::DeleteVertexShader(DWORD Handle) {
         return invalidCall("DeleteVertexShader: 0x%x is no vertex shader", Handle);
     }
     if (m_state.vertexShader == Handle) m_state.vertexShader = 0;
+    stateChanged(kFrozenAll);
     return D3D_OK;
 }
 
@@ -187,6 +190,7 @@ HRESULT Device::SetPixelShader(DWORD Handle) {
     }
     targetState().pixelShader = Handle;
     if (StateMask* mask = recordingMask()) mask->pixelShader = true;
+    stateChanged(kFrozenAll);
     return D3D_OK;
 }
 
@@ -201,6 +205,7 @@ HRESULT Device::DeletePixelShader(DWORD Handle) {
     auto guard = lock();
     if (!m_shaders.removePixelShader(Handle)) return invalidCall("DeletePixelShader: 0x%x is no pixel shader", Handle);
     if (m_state.pixelShader == Handle) m_state.pixelShader = 0;
+    stateChanged(kFrozenAll);
     return D3D_OK;
 }
 

@@ -5,6 +5,7 @@
 
 #include "api/api_error.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/raw_value.h"
 #include "api/render_state_table.h"
 #include "api/state_block.h"
@@ -64,6 +65,7 @@ void Device::resetState(const D3DPRESENT_PARAMETERS& parameters) {
 
     m_state.viewport = D3DVIEWPORT8{0, 0, parameters.BackBufferWidth, parameters.BackBufferHeight, 0.0f, 1.0f};
     if (m_renderTarget) resetViewport();
+    stateChanged(kFrozenAll);
 }
 
 void Device::resetViewport() {
@@ -71,6 +73,7 @@ void Device::resetViewport() {
     if (!m_renderTarget) return;
     const D3DSURFACE_DESC& desc = m_renderTarget->desc();
     m_state.viewport = D3DVIEWPORT8{0, 0, desc.Width, desc.Height, 0.0f, 1.0f};
+    stateChanged(kFrozenGeometry | kFrozenOutput);
 }
 
 HRESULT Device::SetTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX* matrix) {
@@ -80,6 +83,7 @@ HRESULT Device::SetTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX* matri
     if (matrix == nullptr) return invalidCall("SetTransform: NULL matrix");
     targetState().transform(slot) = *matrix;
     if (StateMask* mask = recordingMask()) mask->transforms.set(slot);
+    stateChanged(slot == int(kProjectionSlot) ? kFrozenGeometry | kFrozenOutput : kFrozenGeometry);
     return D3D_OK;
 }
 
@@ -103,6 +107,7 @@ HRESULT Device::MultiplyTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX* 
     if (matrix == nullptr) return invalidCall("MultiplyTransform: NULL matrix");
     D3DMATRIX& current = m_state.transform(slot);
     current = multiply(*matrix, current);
+    stateChanged(slot == int(kProjectionSlot) ? kFrozenGeometry | kFrozenOutput : kFrozenGeometry);
     return D3D_OK;
 }
 
@@ -121,6 +126,7 @@ HRESULT Device::SetViewport(const D3DVIEWPORT8* viewport) {
     }
     targetState().viewport = *viewport;
     if (StateMask* mask = recordingMask()) mask->viewport = true;
+    stateChanged(kFrozenGeometry | kFrozenOutput);
     return D3D_OK;
 }
 
@@ -137,6 +143,7 @@ HRESULT Device::SetMaterial(const D3DMATERIAL8* material) {
     if (material == nullptr) return invalidCall("SetMaterial: NULL material");
     targetState().material = *material;
     if (StateMask* mask = recordingMask()) mask->material = true;
+    stateChanged(kFrozenGeometry);
     return D3D_OK;
 }
 
@@ -157,6 +164,7 @@ HRESULT Device::SetClipPlane(DWORD index, const float* plane) {
     auto& target = targetState().clipPlanes[index];
     for (int i = 0; i < 4; ++i) target[i] = plane[i];
     if (StateMask* mask = recordingMask()) mask->clipPlanes |= 1u << index;
+    stateChanged(kFrozenGeometry);
     return D3D_OK;
 }
 
@@ -182,6 +190,7 @@ HRESULT Device::SetRenderState(D3DRENDERSTATETYPE State, DWORD Value) {
     StateMask* mask = info->recorded ? recordingMask() : nullptr;
     (mask ? targetState() : m_state).renderStates[state] = Value;
     if (mask) mask->renderStates.set(state);
+    stateChanged(kFrozenAll);
     return D3D_OK;
 }
 

@@ -3,6 +3,7 @@
 // Set* calls write into it instead of the device.
 #include "api/api_error.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/raw_value.h"
 #include "api/state_block.h"
 
@@ -32,6 +33,7 @@ HRESULT Device::ApplyStateBlock(DWORD Token) {
     const auto it = m_stateBlocks.find(Token);
     if (it == m_stateBlocks.end()) return invalidCall("ApplyStateBlock: %u is no state block", Token);
     it->second->apply(m_state, m_shaders);
+    stateChanged(kFrozenAll);
     return D3D_OK;
 }
 

@@ -6,6 +6,7 @@
 #include "api/api_error.h"
 #include "api/base_texture.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/raw_value.h"
 #include "api/state_block.h"
 #include "api/texture_stage_state_table.h"
@@ -70,6 +71,7 @@ HRESULT Device::SetTextureStageState(DWORD Stage, D3DTEXTURESTAGESTATETYPE Type,
     }
     targetState().textureStageStates[Stage][type] = Value;
     if (StateMask* mask = recordingMask()) mask->textureStageStates[Stage] |= 1u << type;
+    stateChanged(kFrozenGeometry | kFrozenPixel);
     return D3D_OK;
 }
 
@@ -116,6 +118,7 @@ HRESULT Device::SetCurrentTexturePalette(UINT PaletteNumber) {
     }
     targetState().texturePalette = PaletteNumber;
     if (StateMask* mask = recordingMask()) mask->texturePalette = true;
+    stateChanged(kFrozenPixel);
     return D3D_OK;
 }
 

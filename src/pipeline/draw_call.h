@@ -11,6 +11,16 @@
 
 namespace d3d8cpu::pipeline {
 
+// Which frozen contents a draw's state groups hold. The device numbers what it
+// freezes: equal non-zero versions mean equal contents, so the renderer keeps
+// what it built from a group (TnlSetup, PixelShading, OutputStage, the fused
+// fill) while the version stays. 0 (a draw built by hand): built every time.
+struct StateVersions {
+    uint64_t geometry = 0;  // input.layout, vertex, primitive
+    uint64_t pixel = 0;     // pixel, its textures included
+    uint64_t output = 0;    // output (its targets included) and raster
+};
+
 struct DrawCall {
     GeometryInput input;        // vertex/: streams, declaration, indices, primitive type and ranges
     VertexState vertex;         // vertex/: transforms, lighting, fog, texture coordinates, point size
@@ -18,6 +28,7 @@ struct DrawCall {
     RasterState raster;         // raster/: scissor, shading and point rules, samples, depth source
     PixelState pixel;           // pixel/: shading mode, texture stages and samplers, fog blending
     OutputState output;         // output/: render targets, alpha test, depth, stencil, blending
+    StateVersions versions;
 };
 
 }  // namespace d3d8cpu::pipeline

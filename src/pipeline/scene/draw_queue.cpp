@@ -48,9 +48,6 @@ DrawCall& DrawQueue::acquire() {
         if (!roomFor(kCapacity - 1, 0)) waitForRoom(kCapacity / 2, 0);
         draw = &m_slots[m_submitted.load(std::memory_order_relaxed) % kCapacity];  // only this thread writes it
     }
-    draw->output = OutputState{};
-    draw->raster = RasterState{};
-    draw->pixel = PixelState{};
     return *draw;
 }
 

@@ -52,11 +52,11 @@ public:
 
     bool deferred() const { return m_deferred; }
 
-    // The slot to freeze the next draw into (waits for room): its output,
-    // raster and pixel parts are reset to their defaults, the rest holds
-    // whatever an earlier draw left (the freeze code resets it). Freezing in
-    // place writes the draw once, on the API thread, and the render thread
-    // reads it where it is.
+    // The slot to freeze the next draw into (waits for room). It holds
+    // whatever an earlier draw left: the freeze code sets every part, or
+    // keeps a state group whose version (DrawCall::versions) it already
+    // holds. Freezing in place writes the draw once, on the API thread, and
+    // the render thread reads it where it is.
     DrawCall& acquire();
     // Queues (or, immediate, renders) the draw frozen into acquire()'s slot.
     // Without commit() the slot is simply given out again.
