@@ -127,7 +127,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     if (last - first + 1 > std::numeric_limits<uint32_t>::max() / 2) return;
     const uint32_t count = uint32_t(last - first + 1);
 
-    const TnlSetup setup = makeTnlSetup(input, draw.vertex, draw.primitive);
+    const TnlSetup& setup = scratch.tnl.setup(input, draw.vertex, draw.primitive, draw.versions.geometry);
     ClipSpaceVertices& vertices = scratch.vertices;
     vertices.resize(uint32_t(first), count, setup.components);
     vertices.screenSpace = setup.preTransformed;

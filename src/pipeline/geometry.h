@@ -9,6 +9,7 @@
 #include "pipeline/draw_call.h"
 #include "pipeline/screen_primitives.h"
 #include "pipeline/vertex/clip_space_vertices.h"
+#include "pipeline/vertex/tnl_setup.h"
 
 namespace d3d8cpu::pipeline {
 
@@ -17,6 +18,7 @@ namespace d3d8cpu::pipeline {
 struct GeometryScratch {
     ClipSpaceVertices vertices;
     std::vector<uint32_t> sequence;
+    TnlSetupCache tnl;  // kept while the draws' geometry state is the same
 };
 
 // Fetches the referenced vertex range once, transforms and lights it, then

@@ -136,8 +136,46 @@ const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& 
         cache.flatShading = state.flatShading;
         cache.pointSprite = state.pointSprite;
         cache.valid = true;
+        ++cache.generation;
     }
     return cache.value;
+}
+
+const PixelShading& Renderer::pixelShadingFor(const DrawCall& draw) {
+    const uint64_t version = draw.versions.pixel;
+    if (version == 0 || version != m_pixel.version || !m_pixel.shading) {
+        m_pixel.shading.reset();
+        m_pixel.state = draw.pixel;
+        m_pixel.shading.emplace(m_pixel.state);
+        m_pixel.version = version;
+    }
+    return *m_pixel.shading;
+}
+
+const output::OutputStage& Renderer::outputStageFor(const DrawCall& draw) {
+    const uint64_t version = draw.versions.output;
+    if (version == 0 || version != m_output.version || !m_output.stage) {
+        m_output.stage.reset();
+        m_output.state = draw.output;
+        m_output.stage.emplace(m_output.state, m_reference);
+        m_output.version = version;
+    }
+    return *m_output.stage;
+}
+
+const kernels::FusedFill* Renderer::fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation) {
+    auto& cache = m_fused;
+    const bool same = cache.valid && draw.versions.pixel != 0 && draw.versions.output != 0 &&
+                      cache.pixel == draw.versions.pixel && cache.output == draw.versions.output &&
+                      cache.interpolation == m_interpolation.generation;
+    if (!same) {
+        cache.fill = kernels::FusedFill::choose(draw, interpolation, m_reference);
+        cache.pixel = draw.versions.pixel;
+        cache.output = draw.versions.output;
+        cache.interpolation = m_interpolation.generation;
+        cache.valid = true;
+    }
+    return cache.fill ? &*cache.fill : nullptr;
 }
 
 void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_t), void* context) {
@@ -195,11 +233,11 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     }
     if (tiles.empty()) return outcome;
 
-    const PixelShading shading(draw.pixel);  // kernels chosen once per draw, shared read-only
-    const output::OutputStage output(target, m_reference);
-    const auto fused = kernels::FusedFill::choose(draw, interpolation, m_reference);  // none: the batch path
-    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output},
-                  fused ? &*fused : nullptr};
+    // Kernels chosen once per draw (or kept from the draw before), shared read-only.
+    const PixelShading& shading = pixelShadingFor(draw);
+    const output::OutputStage& output = outputStageFor(draw);
+    const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
+    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}, fused};
     const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
     if (m_pool && !small) {
         m_pool->run(work);

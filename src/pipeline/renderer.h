@@ -5,11 +5,15 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/worker_pool.h"
 #include "pipeline/draw_call.h"
 #include "pipeline/geometry.h"
+#include "pipeline/kernels/fused_fill.h"
+#include "pipeline/output/output_stage.h"
+#include "pipeline/pixel/pixel_shading.h"
 #include "pipeline/raster/bins.h"
 #include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
@@ -62,6 +66,15 @@ private:
     // last draw: runs of small draws share it.
     const raster::DrawInterpolation& interpolationFor(const VertexLayout& layout, const RasterState& state);
 
+    // The draw's pixel shading, output stage and fused fill, kept while the
+    // state versions they are built from (DrawCall::versions) stay the same;
+    // version 0 builds them for the draw alone. Each is built over the
+    // renderer's own copy of its state, which keeps its textures and targets
+    // alive as long as it is kept.
+    const PixelShading& pixelShadingFor(const DrawCall& draw);
+    const output::OutputStage& outputStageFor(const DrawCall& draw);
+    const kernels::FusedFill* fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation);
+
     const bool m_reference;
     std::unique_ptr<core::WorkerPool> m_pool;  // null with one thread
     // Per-draw working memory, kept from draw to draw.
@@ -76,7 +89,23 @@ private:
         bool flatShading = false;
         bool pointSprite = false;
         raster::DrawInterpolation value;
+        uint64_t generation = 0;  // counts the rebuilds (the fused fill's key)
     } m_interpolation;
+    struct {
+        uint64_t version = 0;
+        PixelState state;
+        std::optional<PixelShading> shading;
+    } m_pixel;
+    struct {
+        uint64_t version = 0;
+        OutputState state;
+        std::optional<output::OutputStage> stage;
+    } m_output;
+    struct {
+        bool valid = false;
+        uint64_t pixel = 0, output = 0, interpolation = 0;
+        std::optional<kernels::FusedFill> fill;
+    } m_fused;
 };
 
 }  // namespace d3d8cpu::pipeline

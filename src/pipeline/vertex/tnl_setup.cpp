@@ -233,6 +233,31 @@ TnlSetup makeTnlSetup(const GeometryInput& input, const VertexState& vs, const P
     return s;
 }
 
+const TnlSetup& TnlSetupCache::setup(const GeometryInput& input, const VertexState& vertex,
+                                     const PrimitiveState& primitive, uint64_t version) {
+    uint32_t inputs = 0;
+    for (unsigned e = 0; e < kSemanticCount; ++e) {
+        const VertexElement& el = input.layout.elements[e];
+        if (el.present && input.streams[el.stream].data != nullptr) inputs |= 1u << e;
+    }
+    const bool points = input.primitiveType == PrimitiveType::PointList || primitive.fill == FillMode::Point;
+    if (version == 0 || version != m_version || inputs != m_inputs || points != m_points) {
+        m_setup = makeTnlSetup(input, vertex, primitive);
+        m_version = version;
+        m_inputs = inputs;
+        m_points = points;
+        return m_setup;
+    }
+    for (unsigned e = 0; e < kSemanticCount; ++e) {
+        if (!(inputs & (1u << e))) continue;
+        const VertexElement& el = input.layout.elements[e];
+        const StreamInput& stream = input.streams[el.stream];
+        m_setup.inputs[e].base = stream.data + el.offset;
+        m_setup.inputs[e].stride = stream.stride;
+    }
+    return m_setup;
+}
+
 KernelOutput kernelOutput(ClipSpaceVertices& vertices) {
     KernelOutput out;
     out.data = vertices.data.data();

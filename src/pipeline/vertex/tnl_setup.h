@@ -59,6 +59,7 @@ struct TnlSetup {
     TnlSetup() = default;
     // Moves keep the vectors' storage, which the raw views below point into.
     TnlSetup(TnlSetup&&) = default;
+    TnlSetup& operator=(TnlSetup&&) = default;
     TnlSetup(const TnlSetup&) = delete;
     TnlSetup& operator=(const TnlSetup&) = delete;
 
@@ -123,6 +124,22 @@ struct TnlSetup {
 };
 
 TnlSetup makeTnlSetup(const GeometryInput& input, const VertexState& vertex, const PrimitiveState& primitive);
+
+// The last draw's TnlSetup, kept while the draw's geometry state version
+// (DrawCall::versions.geometry, non-zero) and what else the setup depends on
+// -- which inputs have a stream, whether points are drawn -- are the same;
+// only the inputs' stream addresses and strides are set per draw.
+class TnlSetupCache {
+public:
+    const TnlSetup& setup(const GeometryInput& input, const VertexState& vertex, const PrimitiveState& primitive,
+                          uint64_t version);
+
+private:
+    uint64_t m_version = 0;
+    uint32_t m_inputs = 0;  // bit e: semantic e is present and has a stream
+    bool m_points = false;
+    TnlSetup m_setup;
+};
 
 // Runs the kernel over out.count vertices starting at out.first (out already
 // sized for setup.components), in the best build this CPU runs.
