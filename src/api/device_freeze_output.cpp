@@ -76,9 +76,12 @@ bool Device::freezeOutput(pipeline::DrawCall& draw) const {
         draw.raster = f.raster;
         draw.versions.output = f.version;
     } else {
-        // The slot holds this version but let go of the targets when it was rendered.
-        draw.output.color.memory = f.output.color.memory;
-        draw.output.depthStencil.memory = f.output.depthStencil.memory;
+        // The slot holds this version, but may have let go of the targets
+        // (DrawQueue::finish); assigned only when not the same, so that no
+        // reference count changes per draw.
+        if (draw.output.color.memory != f.output.color.memory) draw.output.color.memory = f.output.color.memory;
+        if (draw.output.depthStencil.memory != f.output.depthStencil.memory)
+            draw.output.depthStencil.memory = f.output.depthStencil.memory;
     }
     return true;
 }

@@ -140,8 +140,13 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
         draw.pixel = f.pixel;
         draw.versions.pixel = f.version;
     } else {
-        // The slot holds this version but let go of its textures when it was rendered.
-        for (unsigned s = 0; s < f.activeStages; ++s) draw.pixel.stages[s].texture = f.pixel.stages[s].texture;
+        // The slot holds this version, but may have let go of its textures
+        // (DrawQueue::finish); assigned only when not the same, so that no
+        // reference count changes per draw.
+        for (unsigned s = 0; s < f.activeStages; ++s) {
+            std::shared_ptr<const pipeline::SampledTexture>& texture = draw.pixel.stages[s].texture;
+            if (texture != f.pixel.stages[s].texture) texture = f.pixel.stages[s].texture;
+        }
     }
 }
 

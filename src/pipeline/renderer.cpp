@@ -201,7 +201,13 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     processGeometry(draw, m_primitives, m_geometry, m_pool.get());  // vertex and primitive stages
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
     const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
-    const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;  // D3DRS_WRAPn
+    // D3DRS_WRAPn (known while the pixel version is the one before: this
+    // draw's pixel state is then not read at all)
+    if (draw.versions.pixel == 0 || draw.versions.pixel != m_wrap.version) {
+        m_wrap.any = hasCoordinateWrap(draw.pixel);
+        m_wrap.version = draw.versions.pixel;
+    }
+    const PixelState* wrap = m_wrap.any ? &draw.pixel : nullptr;
 
     // Set-up and binning, in parts for big draws (part p by participant p).
     const size_t count = raster::primitiveCount(m_primitives);

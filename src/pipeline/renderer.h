@@ -102,6 +102,10 @@ private:
         std::optional<output::OutputStage> stage;
     } m_output;
     struct {
+        uint64_t version = 0;
+        bool any = false;  // a stage has D3DRS_WRAPn coordinate wrapping
+    } m_wrap;
+    struct {
         bool valid = false;
         uint64_t pixel = 0, output = 0, interpolation = 0;
         std::optional<kernels::FusedFill> fill;

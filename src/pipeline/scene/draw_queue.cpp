@@ -2,6 +2,8 @@
 // counters for the ring, a mutex and condition variables only for sleeping.
 #include "pipeline/scene/draw_queue.h"
 
+#include <algorithm>
+
 namespace d3d8cpu::pipeline {
 
 void ClipStatusChange::add(const DrawOutcome& outcome) {
@@ -48,13 +50,16 @@ DrawCall& DrawQueue::acquire() {
         if (!roomFor(kCapacity - 1, 0)) waitForRoom(kCapacity / 2, 0);
         draw = &m_slots[m_submitted.load(std::memory_order_relaxed) % kCapacity];  // only this thread writes it
     }
+    m_acquired = draw;
     return *draw;
 }
 
 void DrawQueue::commit() {
+    m_acquired = nullptr;
     if (!m_deferred) {
         m_clip.add(m_renderer.draw(m_slots[0]));
         release(m_slots[0]);
+        m_submitted.store(m_submitted.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
         return;
     }
     const uint64_t index = m_submitted.load(std::memory_order_relaxed);
@@ -66,21 +71,36 @@ void DrawQueue::commit() {
     if (m_renderSleeping.load() && (big || index + 1 - m_rendered.load() >= kWakeBatch)) wakeRenderThread();
 }
 
-// Lets go of what a rendered draw held (buffers, textures, targets, user
-// data) now, not when its slot is frozen into again.
+// Lets go of what a rendered draw held for itself (buffers, user data,
+// palettes) now, not when its slot is frozen into again. Its textures and
+// targets are the same from draw to draw: the API thread lets go of them when
+// it freezes a different one into the slot, or at the next finish(), so that
+// their reference counts do not move between the two threads' cores per draw.
 void DrawQueue::release(DrawCall& draw) {
     for (StreamInput& stream : draw.input.streams) stream.keepAlive.reset();
     draw.input.indices.keepAlive.reset();
-    for (TextureStage& stage : draw.pixel.stages) {
-        stage.texture.reset();
-        stage.palette.reset();
+    for (TextureStage& stage : draw.pixel.stages) stage.palette.reset();
+}
+
+// The textures and targets of the slots rendered since the last time, on the
+// API thread while nothing renders; not the slot acquire() gave out (a freeze
+// may flush: a MANAGED texture's upload), which is being frozen into.
+void DrawQueue::releaseShared() {
+    const uint64_t submitted = m_submitted.load(std::memory_order_relaxed);
+    const uint64_t first = std::max(m_sharedReleased, submitted > m_slots.size() ? submitted - m_slots.size() : 0);
+    for (uint64_t i = first; i < submitted; ++i) {
+        DrawCall& draw = m_slots[i % m_slots.size()];
+        if (&draw == m_acquired) continue;
+        for (TextureStage& stage : draw.pixel.stages) stage.texture.reset();
+        draw.output.color.memory.reset();
+        draw.output.depthStencil.memory.reset();
     }
-    draw.output.color.memory.reset();
-    draw.output.depthStencil.memory.reset();
+    m_sharedReleased = submitted;
 }
 
 ClipStatusChange DrawQueue::finish() {
     if (m_deferred && !roomFor(0, 0)) waitForRoom(0, 0);
+    releaseShared();
     // Every draw is rendered: the render thread does not touch m_clip again
     // before the next commit.
     const ClipStatusChange change = m_clip;

@@ -74,6 +74,7 @@ public:
 private:
     void renderLoop();
     void release(DrawCall& draw);
+    void releaseShared();
     void wakeRenderThread();
     bool roomFor(uint64_t pending, size_t bytes) const;
     void waitForRoom(uint64_t pending, size_t bytes);
@@ -94,6 +95,8 @@ private:
     std::atomic<bool> m_apiWaiting{false};
     std::atomic<uint64_t> m_waitPending{0};  // the API thread waits for at most this many queued draws
     std::atomic<size_t> m_waitBytes{0};      // ... and this many more bytes to fit
+    uint64_t m_sharedReleased = 0;  // API thread: slots before this let go of their textures and targets
+    DrawCall* m_acquired = nullptr;  // API thread: the slot being frozen into (acquired, not committed)
     ClipStatusChange m_clip;  // the render thread's until finish() has seen every draw rendered
 
     std::mutex m_mutex;
