@@ -128,6 +128,27 @@ StreamInput copyUserVertices(const uint8_t* data, UINT stride, UINT count, size_
     return s;
 }
 
+// `in` as a default GeometryInput, field by field: assigning a temporary
+// built and moved sixteen streams and their references per draw. (A field
+// added to GeometryInput must be reset here too: the size check says so.)
+static_assert(sizeof(void*) != 8 || sizeof(GeometryInput) == 816, "resetInput: reset the new fields");
+void resetInput(GeometryInput& in) {
+    for (StreamInput& s : in.streams) {
+        if (s.keepAlive) s.keepAlive.reset();
+        s.data = nullptr;
+        s.size = 0;
+        s.stride = 0;
+    }
+    if (in.indices.keepAlive) in.indices.keepAlive.reset();
+    in.indices.data = nullptr;
+    in.indices.count = 0;
+    in.indices.indexSize = 0;
+    in.firstVertex = 0;
+    in.vertexCount = 0;
+    in.baseVertexIndex = 0;
+    in.copiedBytes = 0;
+}
+
 }  // namespace
 
 std::shared_ptr<std::vector<uint8_t>>& Device::nextUserCopy() const {
@@ -146,7 +167,7 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
     const FrozenGeometry& g = frozen.geometry;
     const DeviceState& st = m_state;
     GeometryInput& in = draw.input;
-    in = GeometryInput{};
+    resetInput(in);
     in.primitiveType = primitiveType(request.primitiveType);
     in.primitiveCount = g.layoutOk ? request.primitiveCount : 0;
     in.layout = g.layout;
