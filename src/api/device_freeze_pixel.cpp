@@ -116,26 +116,57 @@ void passThroughWithoutTexture(pipeline::TextureOp& op, pipeline::StageArg (&arg
 
 void Device::freezePixel(pipeline::DrawCall& draw) const {
     FrozenState& frozen = frozenState();
-    FrozenPixel& f = frozen.pixel;
-    // Converted again after a Set* call that can change it, when a texture
-    // before the cascade's end is bound, unbound, re-created (its sampled
-    // view) or SetLOD'd, and with a palette texture (the palette is copied per
-    // draw: SetPaletteEntries changes no state group).
-    bool convert = (frozen.changed & kFrozenPixel) != 0 || f.palette;
-    for (unsigned s = 0; s < f.activeStages && !convert; ++s) {
-        BaseTexture* bound = m_state.textures[s].get();
-        if (bound != f.bound[s]) {
-            convert = true;
-        } else if (bound) {
-            bound->prepareForDraw();  // a MANAGED texture brings its device copy up to date first
-            convert = m_sampledTextures->view(*bound).get() != f.views[s] || bound->lod() != f.lods[s];
-        }
-    }
-    if (convert) {
-        freezePixelState(f);
-        f.version = frozen.nextVersion();
+    if (frozen.changed & kFrozenPixel) {
+        ++frozen.pixelGeneration;
         frozen.changed &= ~unsigned(kFrozenPixel);
     }
+    // An entry of the current generation, if any, says how many stages come
+    // before the cascade's end (the states decide that, not the textures).
+    auto usable = [&](const FrozenPixel& e) {
+        // A palette texture's palette is copied per draw: SetPaletteEntries changes no state group.
+        return e.version != 0 && e.generation == frozen.pixelGeneration && !e.palette;
+    };
+    const FrozenPixel* known = usable(frozen.pixels[frozen.pixel]) ? &frozen.pixels[frozen.pixel] : nullptr;
+    for (unsigned i = 0; i < FrozenState::kPixelEntries && !known; ++i)
+        if (usable(frozen.pixels[i])) known = &frozen.pixels[i];
+
+    // The entry whose textures are this draw's: bound, sampled view (a
+    // re-created device copy is a new view) and LOD, stage by stage.
+    int found = -1;
+    if (known) {
+        const unsigned stages = known->activeStages;
+        std::array<const BaseTexture*, pipeline::kMaxTextureStages> bound{};
+        std::array<const pipeline::SampledTexture*, pipeline::kMaxTextureStages> views{};
+        std::array<DWORD, pipeline::kMaxTextureStages> lods{};
+        for (unsigned s = 0; s < stages; ++s) {
+            BaseTexture* texture = m_state.textures[s].get();
+            bound[s] = texture;
+            if (!texture) continue;
+            texture->prepareForDraw();  // a MANAGED texture brings its device copy up to date first
+            views[s] = m_sampledTextures->view(*texture).get();
+            lods[s] = texture->lod();
+        }
+        auto matches = [&](const FrozenPixel& e) {
+            for (unsigned s = 0; s < stages; ++s)
+                if (e.bound[s] != bound[s] || e.views[s] != views[s] || e.lods[s] != lods[s]) return false;
+            return true;
+        };
+        for (unsigned k = 0; k < FrozenState::kPixelEntries && found < 0; ++k) {
+            const unsigned i = (frozen.pixel + k) % FrozenState::kPixelEntries;  // the last draw's first
+            if (usable(frozen.pixels[i]) && matches(frozen.pixels[i])) found = int(i);
+        }
+    }
+    if (found < 0) {
+        found = int(frozen.nextPixel);
+        frozen.nextPixel = (frozen.nextPixel + 1) % FrozenState::kPixelEntries;
+        FrozenPixel& e = frozen.pixels[unsigned(found)];
+        freezePixelState(e);
+        e.generation = frozen.pixelGeneration;
+        e.version = frozen.nextVersion();
+    }
+    frozen.pixel = unsigned(found);
+    const FrozenPixel& f = frozen.pixels[frozen.pixel];
+
     if (draw.versions.pixel != f.version) {
         draw.pixel = f.pixel;
         draw.versions.pixel = f.version;

@@ -35,7 +35,8 @@ struct FrozenGeometry {
 // What the pixel group was frozen with besides the states: per stage before
 // the cascade's end, the bound texture, its sampled view and LOD.
 struct FrozenPixel {
-    uint64_t version = 0;
+    uint64_t version = 0;     // 0: unused
+    uint64_t generation = 0;  // FrozenState::pixelGeneration when converted
     unsigned activeStages = 0;  // stages before the first COLOROP DISABLE
     bool palette = false;       // a palette texture: its palette is copied per draw
     std::array<const BaseTexture*, pipeline::kMaxTextureStages> bound{};
@@ -66,7 +67,16 @@ struct FrozenState {
     unsigned changed = kFrozenAll;  // groups to convert again at the next draw
     uint64_t lastVersion = 0;       // versions are unique: 1, 2, ... over the device's life
     FrozenGeometry geometry;
-    FrozenPixel pixel;
+    // The pixel group for the last few sets of textures under the current
+    // pixel states (applications switch between a few textures: a switch back
+    // finds its group, version included, and the renderer its kernels).
+    // pixelGeneration counts the Set* calls that changed the pixel states;
+    // only entries of the current generation are used.
+    static constexpr unsigned kPixelEntries = 4;
+    std::array<FrozenPixel, kPixelEntries> pixels;
+    unsigned pixel = 0;      // the entry the last draw used
+    unsigned nextPixel = 0;  // the entry the next conversion replaces (round robin)
+    uint64_t pixelGeneration = 0;
     FrozenOutput output;
 
     uint64_t nextVersion() { return ++lastVersion; }

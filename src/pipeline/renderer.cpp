@@ -141,15 +141,26 @@ const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& 
     return cache.value;
 }
 
-const PixelShading& Renderer::pixelShadingFor(const DrawCall& draw) {
+const Renderer::PixelEntry& Renderer::pixelFor(const DrawCall& draw) {
     const uint64_t version = draw.versions.pixel;
-    if (version == 0 || version != m_pixel.version || !m_pixel.shading) {
-        m_pixel.shading.reset();
-        m_pixel.state = draw.pixel;
-        m_pixel.shading.emplace(m_pixel.state);
-        m_pixel.version = version;
+    if (version != 0) {
+        for (unsigned k = 0; k < kPixelEntries; ++k) {
+            const unsigned i = (m_pixelLast + k) % kPixelEntries;  // the last draw's first
+            if (m_pixel[i].version == version && m_pixel[i].shading) {
+                m_pixelLast = i;
+                return m_pixel[i];
+            }
+        }
     }
-    return *m_pixel.shading;
+    PixelEntry& e = m_pixel[m_pixelNext];
+    m_pixelLast = m_pixelNext;
+    m_pixelNext = (m_pixelNext + 1) % kPixelEntries;
+    e.shading.reset();
+    e.state = draw.pixel;
+    e.shading.emplace(e.state);
+    e.wrap = hasCoordinateWrap(e.state);
+    e.version = version;
+    return e;
 }
 
 const output::OutputStage& Renderer::outputStageFor(const DrawCall& draw) {
@@ -164,18 +175,28 @@ const output::OutputStage& Renderer::outputStageFor(const DrawCall& draw) {
 }
 
 const kernels::FusedFill* Renderer::fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation) {
-    auto& cache = m_fused;
-    const bool same = cache.valid && draw.versions.pixel != 0 && draw.versions.output != 0 &&
-                      cache.pixel == draw.versions.pixel && cache.output == draw.versions.output &&
-                      cache.interpolation == m_interpolation.generation;
-    if (!same) {
-        cache.fill = kernels::FusedFill::choose(draw, interpolation, m_reference);
-        cache.pixel = draw.versions.pixel;
-        cache.output = draw.versions.output;
-        cache.interpolation = m_interpolation.generation;
-        cache.valid = true;
+    auto same = [&](const FusedEntry& e) {
+        return e.valid && e.pixel == draw.versions.pixel && e.output == draw.versions.output &&
+               e.interpolation == m_interpolation.generation;
+    };
+    if (draw.versions.pixel != 0 && draw.versions.output != 0) {
+        for (unsigned k = 0; k < kPixelEntries; ++k) {
+            const unsigned i = (m_fusedLast + k) % kPixelEntries;
+            if (same(m_fused[i])) {
+                m_fusedLast = i;
+                return m_fused[i].fill ? &*m_fused[i].fill : nullptr;
+            }
+        }
     }
-    return cache.fill ? &*cache.fill : nullptr;
+    FusedEntry& e = m_fused[m_fusedNext];
+    m_fusedLast = m_fusedNext;
+    m_fusedNext = (m_fusedNext + 1) % kPixelEntries;
+    e.fill = kernels::FusedFill::choose(draw, interpolation, m_reference);
+    e.pixel = draw.versions.pixel;
+    e.output = draw.versions.output;
+    e.interpolation = m_interpolation.generation;
+    e.valid = true;
+    return e.fill ? &*e.fill : nullptr;
 }
 
 void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_t), void* context) {
@@ -201,13 +222,10 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     processGeometry(draw, m_primitives, m_geometry, m_pool.get());  // vertex and primitive stages
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
     const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
-    // D3DRS_WRAPn (known while the pixel version is the one before: this
-    // draw's pixel state is then not read at all)
-    if (draw.versions.pixel == 0 || draw.versions.pixel != m_wrap.version) {
-        m_wrap.any = hasCoordinateWrap(draw.pixel);
-        m_wrap.version = draw.versions.pixel;
-    }
-    const PixelState* wrap = m_wrap.any ? &draw.pixel : nullptr;
+    // The pixel shading (kept while the pixel version is known: the draw's
+    // pixel state is then not read at all) and D3DRS_WRAPn.
+    const PixelEntry& pixel = pixelFor(draw);
+    const PixelState* wrap = pixel.wrap ? &pixel.state : nullptr;
 
     // Set-up and binning, in parts for big draws (part p by participant p).
     const size_t count = raster::primitiveCount(m_primitives);
@@ -240,7 +258,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     if (tiles.empty()) return outcome;
 
     // Kernels chosen once per draw (or kept from the draw before), shared read-only.
-    const PixelShading& shading = pixelShadingFor(draw);
+    const PixelShading& shading = *pixel.shading;
     const output::OutputStage& output = outputStageFor(draw);
     const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
     TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}, fused};

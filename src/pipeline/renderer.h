@@ -3,6 +3,7 @@
 // spread over the renderer's worker threads.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -71,7 +72,13 @@ private:
     // version 0 builds them for the draw alone. Each is built over the
     // renderer's own copy of its state, which keeps its textures and targets
     // alive as long as it is kept.
-    const PixelShading& pixelShadingFor(const DrawCall& draw);
+    struct PixelEntry {
+        uint64_t version = 0;
+        PixelState state;
+        std::optional<PixelShading> shading;
+        bool wrap = false;  // a stage has D3DRS_WRAPn coordinate wrapping
+    };
+    const PixelEntry& pixelFor(const DrawCall& draw);
     const output::OutputStage& outputStageFor(const DrawCall& draw);
     const kernels::FusedFill* fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation);
 
@@ -91,25 +98,23 @@ private:
         raster::DrawInterpolation value;
         uint64_t generation = 0;  // counts the rebuilds (the fused fill's key)
     } m_interpolation;
-    struct {
-        uint64_t version = 0;
-        PixelState state;
-        std::optional<PixelShading> shading;
-    } m_pixel;
+    // A few entries: applications switch between a few textures, each set
+    // a pixel version of its own (api/frozen_state.h).
+    static constexpr unsigned kPixelEntries = 4;
+    std::array<PixelEntry, kPixelEntries> m_pixel;
+    unsigned m_pixelLast = 0, m_pixelNext = 0;  // the last draw's entry; the next one replaced
     struct {
         uint64_t version = 0;
         OutputState state;
         std::optional<output::OutputStage> stage;
     } m_output;
-    struct {
-        uint64_t version = 0;
-        bool any = false;  // a stage has D3DRS_WRAPn coordinate wrapping
-    } m_wrap;
-    struct {
+    struct FusedEntry {
         bool valid = false;
         uint64_t pixel = 0, output = 0, interpolation = 0;
         std::optional<kernels::FusedFill> fill;
-    } m_fused;
+    };
+    std::array<FusedEntry, kPixelEntries> m_fused;
+    unsigned m_fusedLast = 0, m_fusedNext = 0;
 };
 
 }  // namespace d3d8cpu::pipeline
