@@ -12,15 +12,20 @@ namespace d3d8cpu::pipeline::raster {
 
 void appendPlanes(const float* const v[3], const Gradient& g, float x0, float y0, const InterpolationLayout& layout,
                   const RasterState& state, const SpriteFrame* sprite, PrimitiveSetup& p, SetupBuffer& out) {
-    p.planes = static_cast<uint32_t>(out.planes.size());
+    const size_t first = out.planes.size();
+    p.planes = static_cast<uint32_t>(first);
     p.x0 = x0;
     p.y0 = y0;
     p.perspective = !(v[0][3] == v[1][3] && v[1][3] == v[2][3]);
+    // One resize per primitive, then plain stores (set-up is per primitive:
+    // a capacity check per plane showed in the geometry scene's profile).
+    out.planes.resize(first + kFirstAttributePlane + layout.count);
+    Plane* planes = out.planes.data() + first;
 
     auto plane = [&](double q0, double q1, double q2) {
         const double d1 = q1 - q0, d2 = q2 - q0;
-        out.planes.push_back(Plane{static_cast<float>(q0), static_cast<float>(g.x1 * d1 + g.x2 * d2),
-                                   static_cast<float>(g.y1 * d1 + g.y2 * d2)});
+        *planes++ = Plane{static_cast<float>(q0), static_cast<float>(g.x1 * d1 + g.x2 * d2),
+                          static_cast<float>(g.y1 * d1 + g.y2 * d2)};
     };
     const double bias = state.depthBias;
     plane(v[0][2] - bias, v[1][2] - bias, v[2][2] - bias);
@@ -29,9 +34,9 @@ void appendPlanes(const float* const v[3], const Gradient& g, float x0, float y0
     for (unsigned k = 0; k < layout.smoothCount; ++k) {
         const uint8_t src = layout.components[k].source;
         if (src == kSpriteU) {
-            out.planes.push_back(Plane{(x0 - sprite->left) / sprite->size, 1.0f / sprite->size, 0.0f});
+            *planes++ = Plane{(x0 - sprite->left) / sprite->size, 1.0f / sprite->size, 0.0f};
         } else if (src == kSpriteV) {
-            out.planes.push_back(Plane{(y0 - sprite->top) / sprite->size, 0.0f, 1.0f / sprite->size});
+            *planes++ = Plane{(y0 - sprite->top) / sprite->size, 0.0f, 1.0f / sprite->size};
         } else if (p.perspective) {
             plane(double(v[0][src]) * v[0][3], double(v[1][src]) * v[1][3], double(v[2][src]) * v[2][3]);
         } else {
@@ -39,7 +44,7 @@ void appendPlanes(const float* const v[3], const Gradient& g, float x0, float y0
         }
     }
     for (unsigned k = layout.smoothCount; k < layout.count; ++k) {
-        out.planes.push_back(Plane{v[0][layout.components[k].source], 0.0f, 0.0f});
+        *planes++ = Plane{v[0][layout.components[k].source], 0.0f, 0.0f};
     }
 }
 

@@ -39,6 +39,30 @@ bool triangleCoverage(const int32_t X[3], const int32_t Y[3], const RasterState&
     return !p.bounds.empty();
 }
 
+// Tiny triangles often contain no sample at all (a third of those the
+// geometry scene sets up): they are dropped here, before their planes are
+// built, binned and rasterised, by the rasteriser's own inside test (every
+// edge function >= 0 at a sample of a pixel of the bounds; a primitive that
+// covers nothing changes no pixel). Bigger bounds are left to the tiles.
+bool coversNoSample(const PrimitiveSetup& p, const RasterState& state) {
+    constexpr int32_t kMaxSide = 2;
+    if (p.bounds.right - p.bounds.left > kMaxSide || p.bounds.bottom - p.bounds.top > kMaxSide) return false;
+    const uint32_t samples = std::clamp<uint32_t>(state.samples, 1, kMaxSamples);
+    for (uint32_t s = 0; s < samples; ++s) {
+        int64_t c[3];
+        for (int e = 0; e < 3; ++e) c[e] = p.edges[e].pixelConstant(state.sampleOffsets[s]);
+        for (int32_t y = p.bounds.top; y < p.bounds.bottom; ++y) {
+            for (int32_t x = p.bounds.left; x < p.bounds.right; ++x) {
+                bool inside = true;
+                for (int e = 0; e < 3; ++e)
+                    inside &= int64_t(p.edges[e].dx) * y - int64_t(p.edges[e].dy) * x + c[e] >= 0;
+                if (inside) return false;
+            }
+        }
+    }
+    return true;
+}
+
 Gradient triangleGradient(double x[3], double y[3]) {
     const double d1x = x[1] - x[0], d1y = y[1] - y[0], d2x = x[2] - x[0], d2y = y[2] - y[0];
     const double det = d1x * d2y - d2x * d1y;
@@ -126,7 +150,7 @@ void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, 
     }
     PrimitiveSetup p{};
     p.kind = PrimitiveKind::Triangle;
-    if (!triangleCoverage(X, Y, state, p)) return;
+    if (!triangleCoverage(X, Y, state, p) || coversNoSample(p, state)) return;
     // Planes over the snapped positions, whose area is the edges' (non-zero).
     appendPlanes(v, triangleGradient(x, y), float(x[0]), float(y[0]), layout, state, nullptr, p, out);
     out.primitives.push_back(p);
