@@ -1,5 +1,6 @@
 // processGeometry reads like the diagram: the referenced range, the vertex
-// stage over it, projection, then primitive assembly with clipping and culling.
+// stage over it, projection, then primitive assembly with clipping and culling
+// (or that last stage deferred, to run in parts: assemblePart).
 #include "pipeline/geometry.h"
 
 #include <algorithm>
@@ -86,8 +87,10 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out) {
     processGeometry(draw, out, scratch);
 }
 
-void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch, core::WorkerPool* pool) {
+void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch, core::WorkerPool* pool,
+                     DeferredAssembly* deferred) {
     out.clear();
+    if (deferred) *deferred = DeferredAssembly{};
     const GeometryInput& input = draw.input;
     const uint64_t needed = verticesForPrimitives(input.primitiveType, input.primitiveCount);
     const uint64_t readable = readableVertexEnd(input);
@@ -183,7 +186,24 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     } else {
         assembly.sequenceLength = count;
     }
+    if (deferred) {
+        *deferred = DeferredAssembly{assembly, clipPlanes(setup), &draw.primitive, &vertices};
+        return;
+    }
     assemblePrimitives(assembly, draw.primitive, clipPlanes(setup), vertices, out);
+}
+
+void assemblePart(const DeferredAssembly& deferred, const ScreenPrimitives& shared, uint32_t first, uint32_t last,
+                  ScreenPrimitives& part) {
+    part.clear();
+    part.layout = shared.layout;
+    part.sharedRows = shared.vertices.data();
+    part.sharedCount = shared.vertexCount();
+    if (first >= last) return;
+    AssemblyInput input = deferred.input;
+    input.firstPrimitive = first;
+    input.primitiveCount = last - first;
+    assemblePrimitives(input, *deferred.state, deferred.planes, *deferred.vertices, part);
 }
 
 bool processVertexRange(const DrawCall& draw, uint32_t first, uint32_t count, ClipSpaceVertices& out, VertexLayout& layout) {

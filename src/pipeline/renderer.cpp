@@ -1,9 +1,9 @@
 // One draw, as in the pipeline diagram: geometry, set-up, binning, then each
 // tile's primitives in submission order through rasterisation, pixel shading
 // and the output stage, the tiles shared out among the worker threads. Big
-// draws are also set up and binned in parts, one per thread: a tile then
-// renders part 0's primitives in it, then part 1's, ..., which is submission
-// order again.
+// draws are also assembled, set up and binned in parts, one per thread: a
+// tile then renders part 0's primitives in it, then part 1's, ..., which is
+// submission order again.
 #include "pipeline/renderer.h"
 
 #include <algorithm>
@@ -31,7 +31,8 @@ namespace {
 // than such tiles take (the small_draws scene, whose 8x8 quads straddle tile
 // corners now and then).
 constexpr int64_t kInlinePixels = 2 * int64_t(raster::kTileSize) * raster::kTileSize;
-// Draws with at least this many primitives are set up and binned in parts.
+// Draws with at least this many primitives are assembled, set up and binned
+// in parts.
 constexpr size_t kPartedSetupPrimitives = 1024;
 
 int64_t boundsArea(const raster::SetupBuffer& setup, int64_t limit) {
@@ -160,20 +161,29 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};
 
-    processGeometry(draw, m_primitives, m_geometry, m_pool.get());  // vertex and primitive stages
+    // Big draws run their primitive stage, set-up and binning in parts, part
+    // p (a range of the draw's primitives) by participant p, from assembly to
+    // bins without waiting for the other parts.
+    const bool parted = m_pool && draw.input.primitiveCount >= kPartedSetupPrimitives;
+    DeferredAssembly deferred;
+    processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
     const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
     const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;  // D3DRS_WRAPn
 
-    // Set-up and binning, in parts for big draws (part p by participant p).
-    const size_t count = raster::primitiveCount(m_primitives);
-    const unsigned parts = m_pool && count >= kPartedSetupPrimitives ? unsigned(m_parts.size()) : 1;
+    const size_t count = parted ? deferred.input.primitiveCount : raster::primitiveCount(m_primitives);
+    const unsigned parts = parted ? unsigned(m_parts.size()) : 1;
     auto setUp = [&](unsigned p) {
         if (p >= parts) return;
         Part& part = m_parts[p];
         part.setup.clear();
-        raster::setupPrimitiveRange(m_primitives, count * p / parts, count * (p + 1) / parts, draw.raster,
-                                    interpolation, part.setup, wrap);
+        const uint32_t first = uint32_t(count * p / parts), last = uint32_t(count * (p + 1) / parts);
+        if (parted) {
+            assemblePart(deferred, m_primitives, first, last, part.primitives);
+            raster::setupPrimitives(part.primitives, draw.raster, interpolation, part.setup, wrap);
+        } else {
+            raster::setupPrimitiveRange(m_primitives, first, last, draw.raster, interpolation, part.setup, wrap);
+        }
         part.bins.build(part.setup, target.color.width, target.color.height, draw.raster.samples);
     };
     if (parts > 1) {

@@ -48,10 +48,11 @@ public:
     void forEachBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context);
 
 private:
-    // A big draw's primitives are set up and binned in up to kMaxParts parts,
-    // each by one thread.
+    // A big draw's primitives are assembled, set up and binned in up to
+    // kMaxParts parts, each by one thread.
     static constexpr unsigned kMaxParts = 8;
     struct Part {
+        ScreenPrimitives primitives;  // the part's assembled primitives (parted draws)
         raster::SetupBuffer setup;
         raster::Bins bins;
     };

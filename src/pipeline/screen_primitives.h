@@ -74,9 +74,20 @@ struct ScreenPrimitives {
     uint32_t clipUnion = 0;
     uint32_t clipIntersection = 0;
 
-    uint32_t vertexCount() const { return uint32_t(vertices.size() / layout.floatsPerVertex); }
-    const float* vertex(uint32_t index) const { return &vertices[size_t(index) * layout.floatsPerVertex]; }
+    // A part of a draw assembled on its own thread reads the draw's projected
+    // rows where they are: rows [0, sharedCount) are sharedRows, and
+    // `vertices` holds only what its clipping appended (rows sharedCount on).
+    const float* sharedRows = nullptr;
+    uint32_t sharedCount = 0;
+
+    uint32_t vertexCount() const { return sharedCount + uint32_t(vertices.size() / layout.floatsPerVertex); }
+    const float* vertex(uint32_t index) const {
+        if (index < sharedCount) return sharedRows + size_t(index) * layout.floatsPerVertex;
+        return &vertices[size_t(index - sharedCount) * layout.floatsPerVertex];
+    }
     void clear() {
+        sharedRows = nullptr;
+        sharedCount = 0;
         vertices.clear();
         triangles.clear();
         lines.clear();

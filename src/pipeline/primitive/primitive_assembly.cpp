@@ -202,27 +202,27 @@ void assemblePrimitives(const AssemblyInput& input, const PrimitiveState& state,
     Assembler assembler(state, planes, vertices, out);
     const uint32_t* seq = input.sequence;
     auto at = [seq](uint64_t i) { return seq ? seq[i] : uint32_t(i); };
-    const uint64_t count = input.primitiveCount;
-    if (verticesForPrimitives(input.type, count) > input.sequenceLength) return;
+    const uint64_t first = input.firstPrimitive, count = input.primitiveCount, end = first + count;
+    if (verticesForPrimitives(input.type, end) > input.sequenceLength) return;
     const bool triangles = input.type == PrimitiveType::TriangleList || input.type == PrimitiveType::TriangleStrip ||
                            input.type == PrimitiveType::TriangleFan;
     if (triangles && state.fill == FillMode::Solid) out.triangles.reserve(out.triangles.size() + count * 3);
     switch (input.type) {
     case PrimitiveType::PointList:
-        for (uint64_t i = 0; i < count; ++i) assembler.point(at(i));
+        for (uint64_t i = first; i < end; ++i) assembler.point(at(i));
         break;
     case PrimitiveType::LineList:
-        for (uint64_t i = 0; i < count; ++i) assembler.line(at(2 * i), at(2 * i + 1));
+        for (uint64_t i = first; i < end; ++i) assembler.line(at(2 * i), at(2 * i + 1));
         break;
     case PrimitiveType::LineStrip:
-        for (uint64_t i = 0; i < count; ++i) assembler.line(at(i), at(i + 1));
+        for (uint64_t i = first; i < end; ++i) assembler.line(at(i), at(i + 1));
         break;
     case PrimitiveType::TriangleList:
-        for (uint64_t i = 0; i < count; ++i) assembler.triangle(at(3 * i), at(3 * i + 1), at(3 * i + 2));
+        for (uint64_t i = first; i < end; ++i) assembler.triangle(at(3 * i), at(3 * i + 1), at(3 * i + 2));
         break;
     case PrimitiveType::TriangleStrip:
         // odd triangles are wound (n+1, n, n+2); rotated to start at vertex n
-        for (uint64_t i = 0; i < count; ++i) {
+        for (uint64_t i = first; i < end; ++i) {
             if (i & 1)
                 assembler.triangle(at(i), at(i + 2), at(i + 1));
             else
@@ -231,7 +231,7 @@ void assemblePrimitives(const AssemblyInput& input, const PrimitiveState& state,
         break;
     case PrimitiveType::TriangleFan:
         // (0, i+1, i+2) rotated to start at vertex i + 1
-        for (uint64_t i = 0; i < count; ++i) assembler.triangle(at(i + 1), at(i + 2), at(0));
+        for (uint64_t i = first; i < end; ++i) assembler.triangle(at(i + 1), at(i + 2), at(0));
         break;
     }
 }

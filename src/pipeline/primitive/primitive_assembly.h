@@ -24,6 +24,9 @@ uint64_t verticesForPrimitives(PrimitiveType type, uint64_t count);
 
 struct AssemblyInput {
     PrimitiveType type = PrimitiveType::TriangleList;
+    // Primitives firstPrimitive .. firstPrimitive + primitiveCount of the
+    // draw (a part of it assembled on its own thread starts further on).
+    uint32_t firstPrimitive = 0;
     uint32_t primitiveCount = 0;
     // The draw's vertex sequence as indices into the post-transform array
     // (kNoVertex: unreadable, the primitive is dropped); nullptr means

@@ -1,0 +1,165 @@
+// Big draws are assembled, clipped and culled in parts, one per thread, each
+// part appending its own clipped vertices: the same bits at 1, 2 and 8
+// threads for list, strip and fan draws (strip parity and the fan's centre
+// across part boundaries) that cross the near plane and the guard band, in
+// solid and wireframe fill.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "support/readback.h"
+#include "support/test_device.h"
+
+namespace d3d8cpu::test {
+namespace {
+
+constexpr UINT kWidth = 256, kHeight = 192;
+constexpr DWORD kBackground = 0x00102030;
+
+struct Vertex {
+    float x, y, z;
+    DWORD color;
+};
+constexpr DWORD kFvf = D3DFVF_XYZ | D3DFVF_DIFFUSE;
+
+// A (cols+1) x (rows+1) grid on the plane y = -1 from z = -3 (behind the
+// eye) to z = 40, x from -120 to 120 (far outside the guard band at the
+// near end), colours varying per vertex.
+std::vector<Vertex> grid(int cols, int rows) {
+    std::vector<Vertex> v;
+    for (int r = 0; r <= rows; ++r) {
+        for (int c = 0; c <= cols; ++c) {
+            const float x = -120.0f + 240.0f * float(c) / float(cols), z = -3.0f + 43.0f * float(r) / float(rows);
+            const DWORD red = DWORD(c * 255 / cols), green = DWORD(r * 255 / rows), blue = DWORD((c * 7 + r * 13) & 0xFF);
+            v.push_back(Vertex{x, -1.0f + 0.3f * std::sin(0.7f * float(c + r)), z, 0xFF000000 | red << 16 | green << 8 | blue});
+        }
+    }
+    return v;
+}
+
+void setCamera(IDirect3DDevice8* device) {
+    // Eye at the origin looking down +z, 90 degrees wide, near 0.5, far 50
+    // (D3DXMatrixPerspectiveFovLH's matrix, written out).
+    const float n = 0.5f, f = 50.0f, yScale = 1.0f, xScale = yScale * float(kHeight) / float(kWidth);
+    D3DMATRIX proj = {};
+    proj._11 = xScale;
+    proj._22 = yScale;
+    proj._33 = f / (f - n);
+    proj._34 = 1.0f;
+    proj._43 = -n * f / (f - n);
+    D3DMATRIX identity = {};
+    identity._11 = identity._22 = identity._33 = identity._44 = 1.0f;
+    device->SetTransform(D3DTS_WORLD, &identity);
+    device->SetTransform(D3DTS_VIEW, &identity);
+    device->SetTransform(D3DTS_PROJECTION, &proj);
+}
+
+// Sets D3D8CPU_THREADS for the devices created in its lifetime.
+class ThreadCount {
+public:
+    explicit ThreadCount(unsigned threads) {
+        const char* old = std::getenv("D3D8CPU_THREADS");
+        m_had = old != nullptr;
+        if (m_had) m_old = old;
+        setenv("D3D8CPU_THREADS", std::to_string(threads).c_str(), 1);
+    }
+    ~ThreadCount() {
+        if (m_had) setenv("D3D8CPU_THREADS", m_old.c_str(), 1);
+        else unsetenv("D3D8CPU_THREADS");
+    }
+
+private:
+    bool m_had = false;
+    std::string m_old;
+};
+
+std::vector<uint32_t> render(unsigned threads, D3DFILLMODE fill) {
+    ThreadCount count(threads);
+    support::DeviceOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    options.format = D3DFMT_X8R8G8B8;
+    support::TestDevice device(options);
+    if (!device) {
+        ADD_FAILURE() << "CreateDevice failed";
+        return {};
+    }
+    constexpr int kCols = 48, kRows = 40;  // 3,840 triangles in the list
+    const std::vector<Vertex> vertices = grid(kCols, kRows);
+    std::vector<WORD> list, strip;
+    for (int r = 0; r < kRows; ++r) {
+        for (int c = 0; c < kCols; ++c) {
+            const WORD a = WORD(r * (kCols + 1) + c), b = WORD(a + 1), d = WORD(a + kCols + 1), e = WORD(d + 1);
+            list.insert(list.end(), {a, d, b, b, d, e});
+        }
+    }
+    // One long strip over every row pair (degenerate joins), an odd count.
+    for (int r = 0; r < kRows; ++r) {
+        for (int c = 0; c <= kCols; ++c) {
+            strip.push_back(WORD(r * (kCols + 1) + c));
+            strip.push_back(WORD((r + 1) * (kCols + 1) + c));
+        }
+        strip.push_back(WORD((r + 1) * (kCols + 1) + kCols));
+        strip.push_back(WORD((r + 1) * (kCols + 1)));
+    }
+    strip.resize(strip.size() - 3);
+    // A fan round a vertex near the eye over the far rows.
+    std::vector<WORD> fan{WORD(2 * (kCols + 1) + kCols / 2)};
+    for (int c = 0; c <= kCols; ++c) fan.push_back(WORD(kRows * (kCols + 1) + c));
+    for (int r = kRows; r >= 0; --r) fan.push_back(WORD(r * (kCols + 1) + kCols));
+
+    setCamera(device.get());
+    device->SetRenderState(D3DRS_LIGHTING, FALSE);
+    device->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);  // the grid faces the eye clockwise
+    device->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
+    device->SetRenderState(D3DRS_FILLMODE, fill);
+    device->SetVertexShader(kFvf);
+    EXPECT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, kBackground, 1.0f, 0), D3D_OK);
+    EXPECT_EQ(device->BeginScene(), D3D_OK);
+    const UINT n = UINT(vertices.size());
+    EXPECT_EQ(device->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, n, UINT(list.size() / 3), list.data(),
+                                             D3DFMT_INDEX16, vertices.data(), sizeof(Vertex)), D3D_OK);
+    // The strip and the fan lie above the list (world y + 0.4), so that they show.
+    D3DMATRIX raised = {};
+    raised._11 = raised._22 = raised._33 = raised._44 = 1.0f;
+    raised._42 = 0.4f;
+    device->SetTransform(D3DTS_WORLD, &raised);
+    EXPECT_EQ(device->DrawIndexedPrimitiveUP(D3DPT_TRIANGLESTRIP, 0, n, UINT(strip.size() - 2), strip.data(),
+                                             D3DFMT_INDEX16, vertices.data(), sizeof(Vertex)), D3D_OK);
+    device->SetRenderState(D3DRS_ZFUNC, D3DCMP_ALWAYS);
+    device->SetRenderState(D3DRS_ZWRITEENABLE, FALSE);
+    EXPECT_EQ(device->DrawIndexedPrimitiveUP(D3DPT_TRIANGLEFAN, 0, n, UINT(fan.size() - 2), fan.data(),
+                                             D3DFMT_INDEX16, vertices.data(), sizeof(Vertex)), D3D_OK);
+    EXPECT_EQ(device->EndScene(), D3D_OK);
+    return support::renderTargetImage(device.get()).argb;
+}
+
+class ThreadClippedParts : public ::testing::TestWithParam<D3DFILLMODE> {};
+
+TEST_P(ThreadClippedParts, SameBytesForEveryThreadCount) {
+    const std::vector<uint32_t> one = render(1, GetParam());
+    ASSERT_EQ(one.size(), size_t(kWidth) * kHeight);
+    // The grid covers the lower part of the picture (it would not if the
+    // primitives crossing the near plane were lost).
+    size_t drawn = 0;
+    for (uint32_t p : one) drawn += (p & 0xFFFFFF) != kBackground;
+    EXPECT_GT(drawn, one.size() / (GetParam() == D3DFILL_SOLID ? 4 : 20));
+    for (unsigned threads : {2u, 8u}) {
+        const std::vector<uint32_t> other = render(threads, GetParam());
+        ASSERT_EQ(other.size(), one.size());
+        size_t differing = 0;
+        for (size_t i = 0; i < one.size(); ++i) differing += one[i] != other[i];
+        EXPECT_EQ(differing, 0u) << threads << " threads against 1";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Fill, ThreadClippedParts, ::testing::Values(D3DFILL_SOLID, D3DFILL_WIREFRAME),
+                         [](const ::testing::TestParamInfo<D3DFILLMODE>& info) {
+                             return std::string(info.param == D3DFILL_SOLID ? "Solid" : "Wireframe");
+                         });
+
+}  // namespace
+}  // namespace d3d8cpu::test
