@@ -10,6 +10,7 @@
 #include "pipeline/primitive/primitive_assembly.h"
 #include "pipeline/screen_primitives.h"
 #include "pipeline/vertex/clip_space_vertices.h"
+#include "pipeline/vertex/tnl_setup.h"
 
 namespace d3d8cpu::pipeline {
 
@@ -18,6 +19,7 @@ namespace d3d8cpu::pipeline {
 struct GeometryScratch {
     ClipSpaceVertices vertices;
     std::vector<uint32_t> sequence;
+    TnlSetupCache tnl;  // kept while the draws' geometry state is the same
 };
 
 // A draw's primitive stage left for later: assemblePart runs it on a range
