@@ -174,7 +174,7 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
 
     // streams
     if (request.userVertices) {
-        const size_t extent = vertexExtent(in.layout, 0);
+        const size_t extent = g.stream0Extent;
         const auto* bytes = static_cast<const uint8_t*>(request.userVertices);
         if (request.indexed) {
             // Indices address the array absolutely (reference
@@ -262,6 +262,7 @@ void Device::freezeGeometryState(FrozenGeometry& g) const {
     } else {
         g.layoutOk = fvfInputLayout(st.vertexShader, g.layout);
     }
+    g.stream0Extent = vertexExtent(g.layout, 0);
 
     // vertex processing
     VertexState& v = g.vertex;

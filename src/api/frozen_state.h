@@ -28,6 +28,7 @@ struct FrozenGeometry {
     uint64_t version = 0;
     bool layoutOk = false;
     pipeline::VertexInputLayout layout;
+    size_t stream0Extent = 0;  // bytes of a vertex in stream 0 the layout reads (UP copies)
     pipeline::VertexState vertex;
     pipeline::PrimitiveState primitive;
 };

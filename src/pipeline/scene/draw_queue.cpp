@@ -77,9 +77,11 @@ void DrawQueue::commit() {
 // it freezes a different one into the slot, or at the next finish(), so that
 // their reference counts do not move between the two threads' cores per draw.
 void DrawQueue::release(DrawCall& draw) {
-    for (StreamInput& stream : draw.input.streams) stream.keepAlive.reset();
-    draw.input.indices.keepAlive.reset();
-    for (TextureStage& stage : draw.pixel.stages) stage.palette.reset();
+    for (StreamInput& stream : draw.input.streams)
+        if (stream.keepAlive) stream.keepAlive.reset();
+    if (draw.input.indices.keepAlive) draw.input.indices.keepAlive.reset();
+    for (TextureStage& stage : draw.pixel.stages)
+        if (stage.palette) stage.palette.reset();
 }
 
 // The textures and targets of the slots rendered since the last time, on the
