@@ -101,8 +101,19 @@ struct Renderer::TileWork {
     // (all the mutable state of a tile, one per part), so a tile is one
     // thread's at a time.
     void operator()(unsigned) {
+        render([this] { return next.fetch_add(1, std::memory_order_relaxed); });
+    }
+    // Every tile on the calling thread (a draw rendered inline): no atomic
+    // per tile, which after the kernels' stores was most of this loop's time.
+    void renderInline() {
+        size_t i = 0;
+        render([&i] { return i++; });
+    }
+
+    template <class NextTile>
+    void render(NextTile nextTile) {
         LazyRasterizer rasterizers[kMaxParts];
-        for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < tiles.size();) {
+        for (size_t i; (i = nextTile()) < tiles.size();) {
             const uint32_t tile = tiles[i];
             const PixelRect rect = parts[0].bins.tileRect(tile);
             for (unsigned p = 0; p < partCount; ++p) {
@@ -276,7 +287,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     if (m_pool && !small) {
         m_pool->run(work);
     } else {
-        work(0);
+        work.renderInline();
     }
 
     target.color.memory->markChanged();
