@@ -35,7 +35,9 @@ public:
           m_out(out),
           m_viewport(state.viewport),
           m_floats(out.layout.floatsPerVertex),
-          m_flat(state.shade == ShadeMode::Flat) {}
+          m_flat(state.shade == ShadeMode::Flat) {
+        refreshProjectedRows();
+    }
 
     void triangle(uint32_t a, uint32_t b, uint32_t c) {
         if (a == kNoVertex || b == kNoVertex || c == kNoVertex) return;
@@ -43,7 +45,7 @@ public:
         if (ca & cb & cc & kRejectMask) return;
         const uint32_t must = (ca | cb | cc) & clip::kMustClip;
         if (must == 0) {
-            const float area = signedArea(m_out.vertex(a), m_out.vertex(b), m_out.vertex(c));
+            const float area = signedArea(projectedRow(a), projectedRow(b), projectedRow(c));
             if (culled(area)) return;
             emitTriangle(a, b, c, true, true, true);
             return;
@@ -109,6 +111,13 @@ public:
     }
 
 private:
+    // The projected post-transform rows (the draw's own, or a part's shared
+    // ones): the rows unclipped primitives index, read without
+    // ScreenPrimitives::vertex's check for a part's appended rows. Appending
+    // rows may move the draw's own, hence the refresh after each append.
+    void refreshProjectedRows() { m_projected = m_out.sharedRows ? m_out.sharedRows : m_out.vertices.data(); }
+    const float* projectedRow(uint32_t index) const { return m_projected + size_t(index) * m_floats; }
+
     // Twice the signed screen area; positive is clockwise on screen (y down).
     static float signedArea(const float* p0, const float* p1, const float* p2) {
         return (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
@@ -183,6 +192,7 @@ private:
             }
             for (unsigned c = 4; c < m_floats; ++c) row[c] = poly[i].v[c];
         }
+        refreshProjectedRows();
         return true;
     }
 
@@ -193,6 +203,7 @@ private:
     const ViewportTransform m_viewport;
     const unsigned m_floats;
     const bool m_flat;
+    const float* m_projected = nullptr;
 };
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <limits>
 
+#include <emmintrin.h>
+
 #include "pipeline/pixel/coordinate_wrap.h"
 
 namespace d3d8cpu::pipeline::raster {
@@ -31,7 +33,33 @@ void appendPlanes(const float* const v[3], const Gradient& g, float x0, float y0
     plane(v[0][2] - bias, v[1][2] - bias, v[2][2] - bias);
     plane(v[0][3], v[1][3], v[2][3]);
 
-    for (unsigned k = 0; k < layout.smoothCount; ++k) {
+    // Two components at a time in SSE2 doubles: the lambda's operations lane
+    // by lane, in its order, so the same bits (the geometry scene's diffuse
+    // colours: four planes per tiny triangle).
+    unsigned k = 0;
+    const __m128d gx1 = _mm_set1_pd(g.x1), gx2 = _mm_set1_pd(g.x2), gy1 = _mm_set1_pd(g.y1), gy2 = _mm_set1_pd(g.y2);
+    const __m128d w0 = _mm_set1_pd(v[0][3]), w1 = _mm_set1_pd(v[1][3]), w2 = _mm_set1_pd(v[2][3]);
+    for (; k + 2 <= layout.smoothCount; k += 2) {
+        const uint8_t s0 = layout.components[k].source, s1 = layout.components[k + 1].source;
+        if (s0 >= kSpriteU || s1 >= kSpriteU) break;
+        __m128d q0 = _mm_set_pd(v[0][s1], v[0][s0]), q1 = _mm_set_pd(v[1][s1], v[1][s0]),
+                q2 = _mm_set_pd(v[2][s1], v[2][s0]);
+        if (p.perspective) {
+            q0 = _mm_mul_pd(q0, w0);
+            q1 = _mm_mul_pd(q1, w1);
+            q2 = _mm_mul_pd(q2, w2);
+        }
+        const __m128d d1 = _mm_sub_pd(q1, q0), d2 = _mm_sub_pd(q2, q0);
+        const __m128d dx = _mm_add_pd(_mm_mul_pd(gx1, d1), _mm_mul_pd(gx2, d2));
+        const __m128d dy = _mm_add_pd(_mm_mul_pd(gy1, d1), _mm_mul_pd(gy2, d2));
+        alignas(16) float a[4], ax[4], ay[4];
+        _mm_store_ps(a, _mm_cvtpd_ps(q0));
+        _mm_store_ps(ax, _mm_cvtpd_ps(dx));
+        _mm_store_ps(ay, _mm_cvtpd_ps(dy));
+        *planes++ = Plane{a[0], ax[0], ay[0]};
+        *planes++ = Plane{a[1], ax[1], ay[1]};
+    }
+    for (; k < layout.smoothCount; ++k) {
         const uint8_t src = layout.components[k].source;
         if (src == kSpriteU) {
             *planes++ = Plane{(x0 - sprite->left) / sprite->size, 1.0f / sprite->size, 0.0f};
@@ -46,25 +74,6 @@ void appendPlanes(const float* const v[3], const Gradient& g, float x0, float y0
     for (unsigned k = layout.smoothCount; k < layout.count; ++k) {
         *planes++ = Plane{v[0][layout.components[k].source], 0.0f, 0.0f};
     }
-}
-
-int32_t sampleMargin(const RasterState& state) {
-    int32_t margin = 0;
-    for (uint32_t s = 0; s < state.samples && s < kMaxSamples; ++s) {
-        margin = std::max({margin, int32_t(std::abs(state.sampleOffsets[s].x)),
-                           int32_t(std::abs(state.sampleOffsets[s].y))});
-    }
-    return margin;
-}
-
-PixelRect coveredPixels(int32_t minX, int32_t minY, int32_t maxX, int32_t maxY, int32_t margin,
-                        const PixelRect& scissor) {
-    PixelRect r;
-    r.left = std::max(scissor.left, ceilPixel(minX - margin));
-    r.top = std::max(scissor.top, ceilPixel(minY - margin));
-    r.right = std::min(scissor.right, static_cast<int32_t>(floorDiv(int64_t(maxX) + margin, kSubPixelScale)) + 1);
-    r.bottom = std::min(scissor.bottom, static_cast<int32_t>(floorDiv(int64_t(maxY) + margin, kSubPixelScale)) + 1);
-    return r;
 }
 
 void WrappedRows::apply(const PixelState* wrap, const VertexLayout& layout, const float** rows, unsigned count) {

@@ -2,6 +2,9 @@
 // walks, point squares) and attribute planes, in submission order.
 #pragma once
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "pipeline/pixel/pixel_state.h"
 #include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
@@ -67,11 +70,27 @@ void appendPlanes(const float* const vertices[3], const Gradient& gradient, floa
                   PrimitiveSetup& p, SetupBuffer& out);
 
 // The largest distance of a sample from its pixel centre, fixed point.
-int32_t sampleMargin(const RasterState& state);
+inline int32_t sampleMargin(const RasterState& state) {
+    int32_t margin = 0;
+    for (uint32_t s = 0; s < state.samples && s < kMaxSamples; ++s) {
+        const SampleOffset o = state.sampleOffsets[s];
+        margin = std::max({margin, int32_t(std::abs(o.x)), int32_t(std::abs(o.y))});
+    }
+    return margin;
+}
 
 // Pixels whose samples may lie in [minX, maxX] x [minY, maxY] (fixed point),
-// clipped to the scissor.
-PixelRect coveredPixels(int32_t minX, int32_t minY, int32_t maxX, int32_t maxY, int32_t margin,
-                        const PixelRect& scissor);
+// clipped to the scissor. Inline, with floor division by the sub-pixel scale
+// as an arithmetic shift (the same values): set-up calls it per primitive.
+inline PixelRect coveredPixels(int32_t minX, int32_t minY, int32_t maxX, int32_t maxY, int32_t margin,
+                               const PixelRect& scissor) {
+    auto floorPixel = [](int64_t v) { return static_cast<int32_t>(v >> kSubPixelBits); };
+    PixelRect r;
+    r.left = std::max(scissor.left, floorPixel(int64_t(minX) - margin + kSubPixelScale - 1));
+    r.top = std::max(scissor.top, floorPixel(int64_t(minY) - margin + kSubPixelScale - 1));
+    r.right = std::min(scissor.right, floorPixel(int64_t(maxX) + margin) + 1);
+    r.bottom = std::min(scissor.bottom, floorPixel(int64_t(maxY) + margin) + 1);
+    return r;
+}
 
 }  // namespace d3d8cpu::pipeline::raster

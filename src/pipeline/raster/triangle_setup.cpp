@@ -6,10 +6,17 @@
 #include <cmath>
 #include <utility>
 
+#include <emmintrin.h>
+
 #include "pipeline/raster/setup.h"
 
 namespace d3d8cpu::pipeline::raster {
 namespace {
+
+// toFixed without libm's lrint call: cvtsd2si rounds by the current mode
+// as lrint does (to nearest, ties to even), the same value for every
+// coordinate inside the guard band (|v| * 256 far below 2^31).
+inline int32_t toFixedInBand(float v) { return _mm_cvtsd_si32(_mm_set_sd(static_cast<double>(v) * kSubPixelScale)); }
 
 bool isFinite(const float* v) { return std::isfinite(v[0]) && std::isfinite(v[1]); }
 bool insideGuardBand(const float* v) { return std::fabs(v[0]) <= kGuardBand && std::fabs(v[1]) <= kGuardBand; }
@@ -143,8 +150,8 @@ void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, 
     int32_t X[3], Y[3];
     double x[3], y[3];
     for (int i = 0; i < 3; ++i) {
-        X[i] = toFixed(v[i][0]);
-        Y[i] = toFixed(v[i][1]);
+        X[i] = toFixedInBand(v[i][0]);
+        Y[i] = toFixedInBand(v[i][1]);
         x[i] = fromFixed(X[i]);
         y[i] = fromFixed(Y[i]);
     }
