@@ -4,7 +4,9 @@
 // end; the tiles then only read these records.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "pipeline/raster/fixed_point.h"
@@ -67,10 +69,41 @@ constexpr uint32_t kDepthPlane = 0;
 constexpr uint32_t kRhwPlane = 1;
 constexpr uint32_t kFirstAttributePlane = 2;
 
+// A draw's planes: a growable array whose appends leave the new planes
+// uninitialised, since set-up writes every one (std::vector's resize zeroed
+// them first, once per primitive).
+class PlaneBuffer {
+public:
+    size_t size() const { return m_size; }
+    bool empty() const { return m_size == 0; }
+    const Plane* data() const { return m_data.get(); }
+    const Plane& operator[](size_t i) const { return m_data[i]; }
+    Plane& operator[](size_t i) { return m_data[i]; }
+    void clear() { m_size = 0; }
+    // The size becomes n; planes beyond the old size are uninitialised.
+    void resize(size_t n) {
+        if (n > m_capacity) grow(n);
+        m_size = n;
+    }
+    // n more planes at the end, uninitialised, for the caller to write.
+    Plane* append(size_t n) {
+        const size_t at = m_size;
+        resize(at + n);
+        return m_data.get() + at;
+    }
+    void push_back(const Plane& plane) { *append(1) = plane; }
+
+private:
+    void grow(size_t needed);
+
+    std::unique_ptr<Plane[]> m_data;
+    size_t m_size = 0, m_capacity = 0;
+};
+
 // The set-up output of one draw, reused from draw to draw.
 struct SetupBuffer {
     std::vector<PrimitiveSetup> primitives;
-    std::vector<Plane> planes;
+    PlaneBuffer planes;
 
     void clear() {
         primitives.clear();

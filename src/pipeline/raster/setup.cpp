@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include <emmintrin.h>
 
@@ -19,10 +20,9 @@ void appendPlanes(const float* const v[3], const Gradient& g, float x0, float y0
     p.x0 = x0;
     p.y0 = y0;
     p.perspective = !(v[0][3] == v[1][3] && v[1][3] == v[2][3]);
-    // One resize per primitive, then plain stores (set-up is per primitive:
+    // One append per primitive, then plain stores (set-up is per primitive:
     // a capacity check per plane showed in the geometry scene's profile).
-    out.planes.resize(first + kFirstAttributePlane + layout.count);
-    Plane* planes = out.planes.data() + first;
+    Plane* planes = out.planes.append(kFirstAttributePlane + layout.count);
 
     auto plane = [&](double q0, double q1, double q2) {
         const double d1 = q1 - q0, d2 = q2 - q0;
@@ -74,6 +74,14 @@ void appendPlanes(const float* const v[3], const Gradient& g, float x0, float y0
     for (unsigned k = layout.smoothCount; k < layout.count; ++k) {
         *planes++ = Plane{v[0][layout.components[k].source], 0.0f, 0.0f};
     }
+}
+
+void PlaneBuffer::grow(size_t needed) {
+    const size_t capacity = std::max(needed, 2 * m_capacity);
+    std::unique_ptr<Plane[]> data(new Plane[capacity]);
+    if (m_size != 0) std::memcpy(data.get(), m_data.get(), m_size * sizeof(Plane));
+    m_data = std::move(data);
+    m_capacity = capacity;
 }
 
 void WrappedRows::apply(const PixelState* wrap, const VertexLayout& layout, const float** rows, unsigned count) {

@@ -155,7 +155,9 @@ void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, 
         x[i] = fromFixed(X[i]);
         y[i] = fromFixed(Y[i]);
     }
-    PrimitiveSetup p{};
+    // Not zeroed (a rep stos per triangle showed in the profile): kind here,
+    // edges and bounds by triangleCoverage, the rest by appendPlanes.
+    PrimitiveSetup p;
     p.kind = PrimitiveKind::Triangle;
     if (!triangleCoverage(X, Y, state, p) || coversNoSample(p, state)) return;
     // Planes over the snapped positions, whose area is the edges' (non-zero).
