@@ -99,6 +99,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     // The referenced range: the vertices the draw reads, whatever the index
     // order, each processed once.
     uint64_t first = 0, last = 0;
+    bool sequenceChecked = false;
     std::vector<uint32_t>& sequence = scratch.sequence;
     const bool indexed = input.indices.indexSize != 0;
     if (indexed) {
@@ -116,11 +117,8 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
         const bool checked = input.baseVertexIndex + int64_t(rawLo) < lo || input.baseVertexIndex + int64_t(rawHi) > hi;
         first = uint64_t(lo);
         last = uint64_t(hi);
+        sequenceChecked = checked;
         sequence.resize(needed);
-        if (ii.indexSize == 4)
-            indexSequence<uint32_t>(ii.data, needed, input.baseVertexIndex, first, readable, checked, sequence.data());
-        else
-            indexSequence<uint16_t>(ii.data, needed, input.baseVertexIndex, first, readable, checked, sequence.data());
     } else {
         first = input.firstVertex;
         last = std::min<uint64_t>(first + needed, readable);
@@ -139,8 +137,36 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     const unsigned parts = pool && count >= kPartedVertices ? pool->participants() : 1;
     const ViewportTransform viewport(draw.primitive.viewport);
     const unsigned floatsPerVertex = setup.layout.floatsPerVertex;
+    // The index sequence (sequence[i] = base + index[i] - first) of
+    // [from, to), and the clip status codes of vertices [begin, end).
+    auto fillSequence = [&](uint64_t from, uint64_t to) {
+        if (!indexed || from >= to) return;
+        const IndexInput& ii = input.indices;
+        const uint8_t* bytes = ii.data + from * ii.indexSize;
+        if (ii.indexSize == 4)
+            indexSequence<uint32_t>(bytes, to - from, input.baseVertexIndex, first, readable, sequenceChecked,
+                                    sequence.data() + from);
+        else
+            indexSequence<uint16_t>(bytes, to - from, input.baseVertexIndex, first, readable, sequenceChecked,
+                                    sequence.data() + from);
+    };
+    const bool clipStatus = !setup.preTransformed && draw.primitive.clipping;
+    struct ClipCodeFold {
+        uint32_t unionCodes = 0, intersection = clip::kFrustum | clip::kUserPlanes;
+    };
+    auto foldClipCodes = [&](uint32_t begin, uint32_t end, ClipCodeFold& fold) {
+        for (uint32_t i = begin; i < end; ++i) {
+            fold.unionCodes |= vertices.clipCodes[i];
+            fold.intersection &= vertices.clipCodes[i];
+        }
+    };
+    ClipCodeFold folds[core::kMaxThreads];
+    // With a pool each participant also converts its share of the indices
+    // and folds its part's clip codes: nothing of the vertex stage is left on
+    // one thread but the index range scan.
     if (parts > 1) out.vertices.resize(size_t(count) * floatsPerVertex);
     auto transform = [&](unsigned p) {
+        fillSequence(sequence.size() * p / parts, sequence.size() * (p + 1) / parts);
         auto boundary = [&](unsigned q) {
             return q == parts ? count : uint32_t(uint64_t(count) * q / parts) & ~(kTnlRangeAlignment - 1);
         };
@@ -148,19 +174,22 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
         if (begin >= end) return;
         runTnl(setup, vertices, begin, end);
         projectVertexRange(vertices, viewport, floatsPerVertex, out.vertices.data(), begin, end);
+        if (clipStatus) foldClipCodes(begin, end, folds[p]);
     };
     if (parts > 1) {
         pool->run(transform);
+        for (unsigned p = 1; p < parts; ++p) {
+            folds[0].unionCodes |= folds[p].unionCodes;
+            folds[0].intersection &= folds[p].intersection;
+        }
     } else {
+        fillSequence(0, sequence.size());
         runTnl(setup, vertices);
+        if (clipStatus) foldClipCodes(0, count, folds[0]);
     }
 
-    if (!setup.preTransformed && draw.primitive.clipping) {
-        uint32_t unionCodes = 0, intersection = clip::kFrustum | clip::kUserPlanes;
-        for (uint32_t i = 0; i < count; ++i) {
-            unionCodes |= vertices.clipCodes[i];
-            intersection &= vertices.clipCodes[i];
-        }
+    if (clipStatus) {
+        const uint32_t unionCodes = folds[0].unionCodes, intersection = folds[0].intersection;
         out.clipCodes = ScreenPrimitives::ClipCodes::Computed;
         out.clipUnion = unionCodes & (clip::kFrustum | clip::kUserPlanes);
         out.clipIntersection = intersection;

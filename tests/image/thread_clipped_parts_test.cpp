@@ -161,5 +161,52 @@ INSTANTIATE_TEST_SUITE_P(Fill, ThreadClippedParts, ::testing::Values(D3DFILL_SOL
                              return std::string(info.param == D3DFILL_SOLID ? "Solid" : "Wireframe");
                          });
 
+// Big draws fold their vertices' clip codes in parts (D3DCLIPSTATUS8: the
+// union ORs and the intersection ANDs every processed vertex's codes). With
+// identity transforms clip space is the position with w = 1: RIGHT x > 1,
+// TOP y > 1, BACK z > 1, FRONT z < 0 (the documented planes).
+D3DCLIPSTATUS8 bigDrawClipStatus(unsigned threads) {
+    ThreadCount count(threads);
+    support::DeviceOptions options;
+    options.width = 64;
+    options.height = 64;
+    support::TestDevice device(options);
+    if (!device) {
+        ADD_FAILURE() << "CreateDevice failed";
+        return {};
+    }
+    D3DMATRIX identity = {};
+    identity._11 = identity._22 = identity._33 = identity._44 = 1.0f;
+    device->SetTransform(D3DTS_WORLD, &identity);
+    device->SetTransform(D3DTS_VIEW, &identity);
+    device->SetTransform(D3DTS_PROJECTION, &identity);
+    device->SetRenderState(D3DRS_LIGHTING, FALSE);
+    device->SetVertexShader(kFvf);
+    // 3 x 4,400 vertices, all right of the frustum, the first also behind it,
+    // one in the last third also above it and the very last one inside in x
+    // but in front: only a fold over every part gets both codes right.
+    std::vector<Vertex> v(3 * 4400, Vertex{2.0f, 0.0f, 0.5f, 0xFFFFFFFF});
+    v.front().z = 1.5f;
+    v[v.size() - 7].y = 3.0f;
+    v.back() = Vertex{0.0f, 0.0f, -0.5f, 0xFFFFFFFF};
+    const D3DCLIPSTATUS8 start{0, 0xFFFFFFFF};  // so that the draw's intersection shows
+    EXPECT_EQ(device->SetClipStatus(&start), D3D_OK);
+    EXPECT_EQ(device->BeginScene(), D3D_OK);
+    EXPECT_EQ(device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, UINT(v.size() / 3), v.data(), sizeof(Vertex)), D3D_OK);
+    EXPECT_EQ(device->EndScene(), D3D_OK);
+    D3DCLIPSTATUS8 status{};
+    EXPECT_EQ(device->GetClipStatus(&status), D3D_OK);
+    return status;
+}
+
+TEST(ThreadClippedParts, ClipStatusOfABigDrawFoldsEveryPart) {
+    // Without the last vertex the intersection would be RIGHT.
+    for (unsigned threads : {1u, 2u, 8u}) {
+        const D3DCLIPSTATUS8 status = bigDrawClipStatus(threads);
+        EXPECT_EQ(status.ClipUnion, DWORD(D3DCS_RIGHT | D3DCS_TOP | D3DCS_BACK | D3DCS_FRONT)) << threads << " threads";
+        EXPECT_EQ(status.ClipIntersection, 0u) << threads << " threads";
+    }
+}
+
 }  // namespace
 }  // namespace d3d8cpu::test

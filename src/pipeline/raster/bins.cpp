@@ -3,6 +3,7 @@
 #include "pipeline/raster/bins.h"
 
 #include <algorithm>
+#include <climits>
 
 namespace d3d8cpu::pipeline::raster {
 namespace {
@@ -64,22 +65,35 @@ void Bins::build(const SetupBuffer& setup, uint32_t width, uint32_t height, uint
         m_indices.clear();
         return;
     }
-    PixelRect span = setup.primitives.front().bounds;
-    for (const PrimitiveSetup& p : setup.primitives) {
-        span.left = std::min(span.left, p.bounds.left);
-        span.top = std::min(span.top, p.bounds.top);
-        span.right = std::max(span.right, p.bounds.right);
-        span.bottom = std::max(span.bottom, p.bounds.bottom);
-    }
-    m_spanX0 = span.left >> kTileShift;
-    m_spanY0 = span.top >> kTileShift;
-    m_spanX1 = (span.right - 1) >> kTileShift;
-    m_spanY1 = (span.bottom - 1) >> kTileShift;
-
+    // Pass 1 counts and finds the span; a primitive within one tile (most of
+    // a dense mesh's) keeps its tile for pass 2, which then reads neither
+    // its record nor its bounds again.
     const int32_t reach = samples > 1 ? 1 : 0;
-    for (const PrimitiveSetup& p : setup.primitives) {
-        forEachTile(p, reach, [&](uint32_t tile) { ++m_counts[tile]; });
+    const size_t count = setup.primitives.size();
+    m_tileOf.resize(count);
+    int32_t spanX0 = INT32_MAX, spanY0 = INT32_MAX, spanX1 = INT32_MIN, spanY1 = INT32_MIN;
+    for (size_t i = 0; i < count; ++i) {
+        const PrimitiveSetup& p = setup.primitives[i];
+        const int32_t tx0 = p.bounds.left >> kTileShift, tx1 = (p.bounds.right - 1) >> kTileShift;
+        const int32_t ty0 = p.bounds.top >> kTileShift, ty1 = (p.bounds.bottom - 1) >> kTileShift;
+        spanX0 = std::min(spanX0, tx0);
+        spanY0 = std::min(spanY0, ty0);
+        spanX1 = std::max(spanX1, tx1);
+        spanY1 = std::max(spanY1, ty1);
+        if (tx0 == tx1 && ty0 == ty1) {
+            const uint32_t tile = uint32_t(ty0) * m_tilesX + uint32_t(tx0);
+            ++m_counts[tile];
+            m_tileOf[i] = tile;
+        } else {
+            forEachTile(p, reach, [&](uint32_t tile) { ++m_counts[tile]; });
+            m_tileOf[i] = kSeveralTiles;
+        }
     }
+    m_spanX0 = spanX0;
+    m_spanY0 = spanY0;
+    m_spanX1 = spanX1;
+    m_spanY1 = spanY1;
+
     uint32_t total = 0;
     for (int32_t ty = m_spanY0; ty <= m_spanY1; ++ty) {
         for (int32_t tx = m_spanX0; tx <= m_spanX1; ++tx) {
@@ -91,8 +105,13 @@ void Bins::build(const SetupBuffer& setup, uint32_t width, uint32_t height, uint
         }
     }
     m_indices.resize(total);
-    for (uint32_t i = 0; i < setup.primitives.size(); ++i) {
-        forEachTile(setup.primitives[i], reach, [&](uint32_t tile) { m_indices[m_starts[tile]++] = i; });
+    for (uint32_t i = 0; i < count; ++i) {
+        const uint32_t tile = m_tileOf[i];
+        if (tile != kSeveralTiles) {
+            m_indices[m_starts[tile]++] = i;
+        } else {
+            forEachTile(setup.primitives[i], reach, [&](uint32_t t) { m_indices[m_starts[t]++] = i; });
+        }
     }
     // Back from the cursors to the starts.
     for (uint32_t tile : m_active) m_starts[tile] -= m_counts[tile];

@@ -43,6 +43,9 @@ private:
     std::vector<uint32_t> m_starts;   // first index of each active tile in m_indices, then the placement cursor
     std::vector<uint32_t> m_active;
     std::vector<uint32_t> m_indices;
+    // Per primitive of the last build: its one tile, or kSeveralTiles.
+    static constexpr uint32_t kSeveralTiles = 0xFFFFFFFFu;
+    std::vector<uint32_t> m_tileOf;
 };
 
 }  // namespace d3d8cpu::pipeline::raster
