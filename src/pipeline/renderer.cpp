@@ -123,7 +123,7 @@ struct Renderer::TileWork {
 Renderer::Renderer(const RendererOptions& options) : m_reference(options.reference) {
     const unsigned threads = options.reference ? 1 : options.threads;
     if (threads > 1) m_pool = std::make_unique<core::WorkerPool>(threads);
-    m_parts.resize(std::min(threads, kMaxParts));
+    m_parts.resize(threads > 1 ? kMaxParts : 1);
 }
 
 const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& layout, const RasterState& state) {
@@ -217,8 +217,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
 
     const size_t count = parted ? deferred.input.primitiveCount : raster::primitiveCount(m_primitives);
     const unsigned parts = parted ? unsigned(m_parts.size()) : 1;
-    auto setUp = [&](unsigned p) {
-        if (p >= parts) return;
+    auto setUpPart = [&](unsigned p) {
         Part& part = m_parts[p];
         part.setup.clear();
         const uint32_t first = uint32_t(count * p / parts), last = uint32_t(count * (p + 1) / parts);
@@ -231,9 +230,17 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
         part.bins.build(part.setup, target.color.width, target.color.height, draw.raster.samples);
     };
     if (parts > 1) {
+        // Parts are taken from a counter: how many primitives of a range
+        // survive culling varies (a sphere's upper half against its lower
+        // half seen from above: 70 % against 30 %), so more parts than
+        // threads keep the threads equally busy.
+        std::atomic<unsigned> nextPart{0};
+        auto setUp = [&](unsigned) {
+            for (unsigned p; (p = nextPart.fetch_add(1, std::memory_order_relaxed)) < parts;) setUpPart(p);
+        };
         m_pool->run(setUp);
     } else {
-        setUp(0);
+        setUpPart(0);
     }
 
     // The tiles any part has primitives in, in row order.

@@ -52,8 +52,9 @@ public:
     void forEachBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context);
 
 private:
-    // A big draw's primitives are assembled, set up and binned in up to
-    // kMaxParts parts, each by one thread.
+    // A big draw's primitives are assembled, set up and binned in kMaxParts
+    // parts (with a pool), each by one thread, the threads taking parts in
+    // turn.
     static constexpr unsigned kMaxParts = 8;
     struct Part {
         ScreenPrimitives primitives;  // the part's assembled primitives (parted draws)
@@ -81,7 +82,7 @@ private:
     // Per-draw working memory, kept from draw to draw.
     GeometryScratch m_geometry;
     ScreenPrimitives m_primitives;
-    std::vector<Part> m_parts;           // min(threads, kMaxParts)
+    std::vector<Part> m_parts;           // kMaxParts with a pool, else 1
     std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
     std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
     struct {
