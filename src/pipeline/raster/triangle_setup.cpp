@@ -24,6 +24,11 @@ bool insideGuardBand(const float* v) { return std::fabs(v[0]) <= kGuardBand && s
 // Edges and pixel bounds of the triangle (X[i], Y[i]) in fixed point; false
 // if it has no area or no pixel inside the scissor.
 bool triangleCoverage(const int32_t X[3], const int32_t Y[3], const RasterState& state, PrimitiveSetup& p) {
+    // Bounds first: an eighth of the geometry scene's triangles lie between
+    // pixel centres and need no edges.
+    p.bounds = coveredPixels(std::min({X[0], X[1], X[2]}), std::min({Y[0], Y[1], Y[2]}), std::max({X[0], X[1], X[2]}),
+                             std::max({Y[0], Y[1], Y[2]}), sampleMargin(state), state.scissor);
+    if (p.bounds.empty()) return false;
     const int64_t area = int64_t(X[1] - X[0]) * (Y[2] - Y[0]) - int64_t(X[2] - X[0]) * (Y[1] - Y[0]);
     if (area == 0) return false;
     // With positive area the inside is where every edge function is positive.
@@ -41,9 +46,7 @@ bool triangleCoverage(const int32_t X[3], const int32_t Y[3], const RasterState&
         const bool topLeft = edge.dy < 0 || (edge.dy == 0 && edge.dx > 0);
         if (!topLeft) edge.c -= 1;
     }
-    p.bounds = coveredPixels(std::min({X[0], X[1], X[2]}), std::min({Y[0], Y[1], Y[2]}), std::max({X[0], X[1], X[2]}),
-                             std::max({Y[0], Y[1], Y[2]}), sampleMargin(state), state.scissor);
-    return !p.bounds.empty();
+    return true;
 }
 
 // Tiny triangles often contain no sample at all (a third of those the
@@ -142,9 +145,9 @@ void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, 
     const float* v[3] = {primitives.vertex(indices[0]), primitives.vertex(indices[1]), primitives.vertex(indices[2])};
     WrappedRows wrapped;
     wrapped.apply(coordinateWrap, primitives.layout, v, 3);
-    if (!isFinite(v[0]) || !isFinite(v[1]) || !isFinite(v[2])) return;
+    // Inside the guard band implies finite (NaN fails the comparison).
     if (!insideGuardBand(v[0]) || !insideGuardBand(v[1]) || !insideGuardBand(v[2])) {
-        setupClippedTriangle(v, state, layout, out);
+        if (isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2])) setupClippedTriangle(v, state, layout, out);
         return;
     }
     int32_t X[3], Y[3];
