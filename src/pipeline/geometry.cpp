@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "pipeline/primitive/primitive_assembly.h"
@@ -80,6 +81,34 @@ ClipPlanes clipPlanes(const TnlSetup& setup) {
     return p;
 }
 
+// Projection overwrites every row, so the rows keep their old size through
+// processGeometry's clear and resizing zero-fills only growth (a megabyte
+// per draw of the geometry scene showed in its profile). On an early return
+// (nothing projected) the rows are emptied, their memory kept.
+class KeptRows {
+public:
+    explicit KeptRows(ScreenPrimitives& out) : m_out(out), m_rows(std::move(out.vertices)) { out.clear(); }
+    ~KeptRows() {
+        if (m_taken) return;
+        m_rows.clear();
+        m_out.vertices = std::move(m_rows);
+    }
+    KeptRows(const KeptRows&) = delete;
+    KeptRows& operator=(const KeptRows&) = delete;
+
+    // Hands `count` floats back to the primitives' rows (old values or zero).
+    void take(size_t count) {
+        m_rows.resize(count);
+        m_out.vertices = std::move(m_rows);
+        m_taken = true;
+    }
+
+private:
+    ScreenPrimitives& m_out;
+    std::vector<float> m_rows;
+    bool m_taken = false;
+};
+
 }  // namespace
 
 void processGeometry(const DrawCall& draw, ScreenPrimitives& out) {
@@ -89,7 +118,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out) {
 
 void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch, core::WorkerPool* pool,
                      DeferredAssembly* deferred) {
-    out.clear();
+    KeptRows kept(out);
     if (deferred) *deferred = DeferredAssembly{};
     const GeometryInput& input = draw.input;
     const uint64_t needed = verticesForPrimitives(input.primitiveType, input.primitiveCount);
@@ -164,7 +193,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     // With a pool each participant also converts its share of the indices
     // and folds its part's clip codes: nothing of the vertex stage is left on
     // one thread but the index range scan.
-    if (parts > 1) out.vertices.resize(size_t(count) * floatsPerVertex);
+    kept.take(size_t(count) * floatsPerVertex);
     auto transform = [&](unsigned p) {
         fillSequence(sequence.size() * p / parts, sequence.size() * (p + 1) / parts);
         auto boundary = [&](unsigned q) {
@@ -198,7 +227,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     }
 
     out.layout = setup.layout;
-    if (parts == 1) projectVertices(vertices, viewport, floatsPerVertex, out.vertices);
+    if (parts == 1) projectVertexRange(vertices, viewport, floatsPerVertex, out.vertices.data(), 0, count);
 
     AssemblyInput assembly;
     assembly.type = input.primitiveType;

@@ -6,13 +6,6 @@
 
 namespace d3d8cpu::pipeline {
 
-void projectVertices(const ClipSpaceVertices& vertices, const ViewportTransform& viewport, unsigned floatsPerVertex,
-                     std::vector<float>& rows) {
-    const size_t start = rows.size();
-    rows.resize(start + size_t(vertices.count) * floatsPerVertex);
-    projectVertexRange(vertices, viewport, floatsPerVertex, rows.data() + start, 0, vertices.count);
-}
-
 void projectVertexRange(const ClipSpaceVertices& vertices, const ViewportTransform& viewport,
                         unsigned floatsPerVertex, float* out, uint32_t begin, uint32_t end) {
     const float* x = vertices.component(0);

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 #include "pipeline/primitive/primitive_state.h"
 
@@ -34,13 +33,10 @@ struct ViewportTransform {
     }
 };
 
-// Writes the screen-space row of every vertex of `vertices` into `rows`
-// (floatsPerVertex floats each): position through the viewport transform
+// Writes the screen-space rows of vertices [begin, end) of `vertices` into
+// rows[i * floatsPerVertex ...] (`rows` has room for all of them; threads
+// project parts of a draw): position through the viewport transform
 // (pre-transformed vertices as they are), attributes copied.
-void projectVertices(const ClipSpaceVertices& vertices, const ViewportTransform& viewport, unsigned floatsPerVertex,
-                     std::vector<float>& rows);
-// The same for vertices [begin, end) into rows[i * floatsPerVertex ...] of
-// `rows`, which has room for all of them (threads project parts of a draw).
 void projectVertexRange(const ClipSpaceVertices& vertices, const ViewportTransform& viewport,
                         unsigned floatsPerVertex, float* rows, uint32_t begin, uint32_t end);
 
