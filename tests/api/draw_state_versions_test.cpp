@@ -3,7 +3,8 @@
 // 6: per-draw cost). These pin that every change between two draws is seen
 // by the second, with 1 thread and with the queue of 2, nothing flushed in
 // between: render states, texture stage states, textures alone, state blocks,
-// the viewport, culling, and more queued draws than the queue has slots.
+// the viewport, culling, more queued draws than the queue has slots, and
+// back buffers traded at Present.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -162,6 +163,29 @@ TEST_P(DrawStateVersions, TexturesSwitchedOverManyQueuedDraws) {
     }
     white->Release();
     blue->Release();
+}
+
+// Present trades the back buffers' storages, no state changes: the next draw
+// must render into the storage that is now the back buffer's.
+TEST_P(DrawStateVersions, DrawsAfterPresentGoToTheNewBackBuffer) {
+    ScopedThreads threads(GetParam());
+    support::DeviceOptions options;
+    options.swapEffect = D3DSWAPEFFECT_FLIP;
+    options.backBufferCount = 2;
+    D3D8CPU_DEVICE(device, options);
+    IDirect3DDevice8* d = device.get();
+    d->SetRenderState(D3DRS_ZENABLE, D3DZB_FALSE);
+    d->SetRenderState(D3DRS_LIGHTING, FALSE);
+    d->SetVertexShader(kFvf);
+    for (unsigned frame = 0; frame < 3; ++frame) {
+        ASSERT_EQ(d->Clear(0, nullptr, D3DCLEAR_TARGET, kClear, 1.0f, 0), D3D_OK);
+        drawCell(d, frame, 0);
+        const png::Image image = support::renderTargetImage(d);
+        ASSERT_EQ(image.width, 640);
+        for (unsigned k = 0; k < 3; ++k)
+            EXPECT_EQ(cell(image, k, 0), k == frame ? kRed : kClear) << "frame " << frame << ", cell " << k;
+        ASSERT_EQ(d->Present(nullptr, nullptr, nullptr, nullptr), D3D_OK);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, DrawStateVersions, ::testing::Values("1", "2"));
