@@ -9,6 +9,7 @@
 
 #include "api/buffers.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/vertex_input_layout.h"
 #include "pipeline/draw_call.h"
 
@@ -127,6 +128,27 @@ StreamInput copyUserVertices(const uint8_t* data, UINT stride, UINT count, size_
     return s;
 }
 
+// `in` as a default GeometryInput, field by field: assigning a temporary
+// built and moved sixteen streams and their references per draw. (A field
+// added to GeometryInput must be reset here too: the size check says so.)
+static_assert(sizeof(void*) != 8 || sizeof(GeometryInput) == 816, "resetInput: reset the new fields");
+void resetInput(GeometryInput& in) {
+    for (StreamInput& s : in.streams) {
+        if (s.keepAlive) s.keepAlive.reset();
+        s.data = nullptr;
+        s.size = 0;
+        s.stride = 0;
+    }
+    if (in.indices.keepAlive) in.indices.keepAlive.reset();
+    in.indices.data = nullptr;
+    in.indices.count = 0;
+    in.indices.indexSize = 0;
+    in.firstVertex = 0;
+    in.vertexCount = 0;
+    in.baseVertexIndex = 0;
+    in.copiedBytes = 0;
+}
+
 }  // namespace
 
 std::shared_ptr<std::vector<uint8_t>>& Device::nextUserCopy() const {
@@ -135,33 +157,24 @@ std::shared_ptr<std::vector<uint8_t>>& Device::nextUserCopy() const {
     return buffer;
 }
 
-namespace {
-
-}  // namespace
-
 void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw) const {
-    const DeviceState& st = m_state;
-    const auto rs = [&st](D3DRENDERSTATETYPE s) { return st.renderStates[s]; };
-    GeometryInput& in = draw.input;
-    in = GeometryInput{};
-    in.primitiveType = primitiveType(request.primitiveType);
-    in.primitiveCount = request.primitiveCount;
-
-    // vertex layout: an FVF code, or a declaration-only vertex shader
-    bool layoutOk = false;
-    if (ShaderTable::isVertexShaderHandle(st.vertexShader)) {
-        const auto* shader = m_shaders.vertexShader(st.vertexShader);
-        // Programmable shaders run in the shader VM, which is not written yet.
-        if (shader && (*shader)->function.empty())
-            layoutOk = declarationInputLayout((*shader)->declaration.data(), (*shader)->declaration.size(), in.layout);
-    } else {
-        layoutOk = fvfInputLayout(st.vertexShader, in.layout);
+    FrozenState& frozen = frozenState();
+    if (frozen.changed & kFrozenGeometry) {
+        freezeGeometryState(frozen.geometry);
+        frozen.geometry.version = frozen.nextVersion();
+        frozen.changed &= ~unsigned(kFrozenGeometry);
     }
-    if (!layoutOk) in.primitiveCount = 0;
+    const FrozenGeometry& g = frozen.geometry;
+    const DeviceState& st = m_state;
+    GeometryInput& in = draw.input;
+    resetInput(in);
+    in.primitiveType = primitiveType(request.primitiveType);
+    in.primitiveCount = g.layoutOk ? request.primitiveCount : 0;
+    in.layout = g.layout;
 
     // streams
     if (request.userVertices) {
-        const size_t extent = vertexExtent(in.layout, 0);
+        const size_t extent = g.stream0Extent;
         const auto* bytes = static_cast<const uint8_t*>(request.userVertices);
         if (request.indexed) {
             // Indices address the array absolutely (reference
@@ -225,8 +238,34 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
         }
     }
 
+    // The state: copied only into a slot that does not hold this version.
+    if (draw.versions.geometry != g.version) {
+        draw.vertex = g.vertex;
+        draw.primitive = g.primitive;
+        draw.versions.geometry = g.version;
+    }
+}
+
+// The vertex layout (an FVF code, or a declaration-only vertex shader), every
+// transform, lighting, fog, texture coordinate, point size, clipping, culling
+// and viewport state, translated from the SDK's enums into the pipeline's.
+void Device::freezeGeometryState(FrozenGeometry& g) const {
+    const DeviceState& st = m_state;
+    const auto rs = [&st](D3DRENDERSTATETYPE s) { return st.renderStates[s]; };
+    g.layout = VertexInputLayout{};
+    g.layoutOk = false;
+    if (ShaderTable::isVertexShaderHandle(st.vertexShader)) {
+        const auto* shader = m_shaders.vertexShader(st.vertexShader);
+        // Programmable shaders run in the shader VM, which is not written yet.
+        if (shader && (*shader)->function.empty())
+            g.layoutOk = declarationInputLayout((*shader)->declaration.data(), (*shader)->declaration.size(), g.layout);
+    } else {
+        g.layoutOk = fvfInputLayout(st.vertexShader, g.layout);
+    }
+    g.stream0Extent = vertexExtent(g.layout, 0);
+
     // vertex processing
-    VertexState& v = draw.vertex;
+    VertexState& v = g.vertex;
     v = VertexState{};
     v.vertexBlend = vertexBlend(rs(D3DRS_VERTEXBLEND));
     v.indexedVertexBlend = rs(D3DRS_INDEXEDVERTEXBLENDENABLE) != FALSE;
@@ -297,7 +336,7 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
     v.pointScaleC = asFloat(rs(D3DRS_POINTSCALE_C));
 
     // primitives
-    PrimitiveState& p = draw.primitive;
+    PrimitiveState& p = g.primitive;
     p = PrimitiveState{};
     const DWORD cull = rs(D3DRS_CULLMODE);
     p.cull = cull == D3DCULL_NONE ? CullMode::None : cull == D3DCULL_CW ? CullMode::Clockwise : CullMode::CounterClockwise;

@@ -5,6 +5,7 @@
 
 #include "api/base_texture.h"
 #include "api/device.h"
+#include "api/frozen_state.h"
 #include "api/sampled_texture_cache.h"
 #include "format/argb8.h"
 #include "pipeline/draw_call.h"
@@ -114,7 +115,82 @@ void passThroughWithoutTexture(pipeline::TextureOp& op, pipeline::StageArg (&arg
 }  // namespace
 
 void Device::freezePixel(pipeline::DrawCall& draw) const {
-    pipeline::PixelState& pixel = draw.pixel;
+    FrozenState& frozen = frozenState();
+    if (frozen.changed & kFrozenPixel) {
+        ++frozen.pixelGeneration;
+        frozen.changed &= ~unsigned(kFrozenPixel);
+    }
+    // An entry of the current generation, if any, says how many stages come
+    // before the cascade's end (the states decide that, not the textures).
+    auto usable = [&](const FrozenPixel& e) {
+        // A palette texture's palette is copied per draw: SetPaletteEntries changes no state group.
+        return e.version != 0 && e.generation == frozen.pixelGeneration && !e.palette;
+    };
+    const FrozenPixel* known = usable(frozen.pixels[frozen.pixel]) ? &frozen.pixels[frozen.pixel] : nullptr;
+    for (unsigned i = 0; i < FrozenState::kPixelEntries && !known; ++i)
+        if (usable(frozen.pixels[i])) known = &frozen.pixels[i];
+
+    // The entry whose textures are this draw's: bound, sampled view (a
+    // re-created device copy is a new view) and LOD, stage by stage.
+    int found = -1;
+    if (known) {
+        const unsigned stages = known->activeStages;
+        std::array<const BaseTexture*, pipeline::kMaxTextureStages> bound{};
+        std::array<const pipeline::SampledTexture*, pipeline::kMaxTextureStages> views{};
+        std::array<DWORD, pipeline::kMaxTextureStages> lods{};
+        for (unsigned s = 0; s < stages; ++s) {
+            BaseTexture* texture = m_state.textures[s].get();
+            bound[s] = texture;
+            if (!texture) continue;
+            texture->prepareForDraw();  // a MANAGED texture brings its device copy up to date first
+            views[s] = m_sampledTextures->view(*texture).get();
+            lods[s] = texture->lod();
+        }
+        auto matches = [&](const FrozenPixel& e) {
+            for (unsigned s = 0; s < stages; ++s)
+                if (e.bound[s] != bound[s] || e.views[s] != views[s] || e.lods[s] != lods[s]) return false;
+            return true;
+        };
+        for (unsigned k = 0; k < FrozenState::kPixelEntries && found < 0; ++k) {
+            const unsigned i = (frozen.pixel + k) % FrozenState::kPixelEntries;  // the last draw's first
+            if (usable(frozen.pixels[i]) && matches(frozen.pixels[i])) found = int(i);
+        }
+    }
+    if (found < 0) {
+        found = int(frozen.nextPixel);
+        frozen.nextPixel = (frozen.nextPixel + 1) % FrozenState::kPixelEntries;
+        FrozenPixel& e = frozen.pixels[unsigned(found)];
+        freezePixelState(e);
+        e.generation = frozen.pixelGeneration;
+        e.version = frozen.nextVersion();
+    }
+    frozen.pixel = unsigned(found);
+    const FrozenPixel& f = frozen.pixels[frozen.pixel];
+
+    if (draw.versions.pixel != f.version) {
+        draw.pixel = f.pixel;
+        draw.versions.pixel = f.version;
+    } else {
+        // The slot holds this version, but may have let go of its textures
+        // (DrawQueue::finish); assigned only when not the same, so that no
+        // reference count changes per draw.
+        for (unsigned s = 0; s < f.activeStages; ++s) {
+            std::shared_ptr<const pipeline::SampledTexture>& texture = draw.pixel.stages[s].texture;
+            if (texture != f.pixel.stages[s].texture) texture = f.pixel.stages[s].texture;
+        }
+    }
+}
+
+// The texture stage states, render states and bound textures pixel shading
+// reads, into f.pixel; f's record of the textures alongside.
+void Device::freezePixelState(FrozenPixel& f) const {
+    f.pixel = pipeline::PixelState{};
+    f.bound.fill(nullptr);
+    f.views.fill(nullptr);
+    f.lods.fill(0);
+    f.palette = false;
+    f.activeStages = pipeline::kMaxTextureStages;
+    pipeline::PixelState& pixel = f.pixel;
     const auto& rs = m_state.renderStates;
 
     pixel.textureFactor = format::rgbaFromArgb8(rs[D3DRS_TEXTUREFACTOR]);
@@ -176,8 +252,10 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
 
         stage.texture.reset();
         stage.palette.reset();
+        if (!cascadeEnded && stage.colorOp == pipeline::TextureOp::Disable) f.activeStages = s;
         cascadeEnded = cascadeEnded || stage.colorOp == pipeline::TextureOp::Disable;
         BaseTexture* bound = m_state.textures[s].get();
+        if (!cascadeEnded) f.bound[s] = bound;
         if (!bound && !cascadeEnded) {
             passThroughWithoutTexture(stage.colorOp, stage.colorArg);
             passThroughWithoutTexture(stage.alphaOp, stage.alphaArg);
@@ -186,6 +264,8 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
         // A MANAGED texture brings its device copy up to date first.
         bound->prepareForDraw();
         stage.texture = m_sampledTextures->view(*bound);
+        f.views[s] = stage.texture.get();
+        f.lods[s] = bound->lod();
         // SetLOD of a MANAGED texture and MAXMIPLEVEL both limit the most detailed level.
         sampler.maxMipLevel = std::max<DWORD>(sampler.maxMipLevel, bound->lod());
         if (stage.texture && isPaletteFormat(*stage.texture->format)) {
@@ -197,6 +277,7 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
                     (*palette)[i] = {entries[i].peRed, entries[i].peGreen, entries[i].peBlue, entries[i].peFlags};
             }
             stage.palette = std::move(palette);
+            f.palette = true;
         }
     }
 }

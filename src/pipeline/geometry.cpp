@@ -1,10 +1,12 @@
 // processGeometry reads like the diagram: the referenced range, the vertex
-// stage over it, projection, then primitive assembly with clipping and culling.
+// stage over it, projection, then primitive assembly with clipping and culling
+// (or that last stage deferred, to run in parts: assemblePart).
 #include "pipeline/geometry.h"
 
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "pipeline/primitive/primitive_assembly.h"
@@ -79,6 +81,34 @@ ClipPlanes clipPlanes(const TnlSetup& setup) {
     return p;
 }
 
+// Projection overwrites every row, so the rows keep their old size through
+// processGeometry's clear and resizing zero-fills only growth (a megabyte
+// per draw of the geometry scene showed in its profile). On an early return
+// (nothing projected) the rows are emptied, their memory kept.
+class KeptRows {
+public:
+    explicit KeptRows(ScreenPrimitives& out) : m_out(out), m_rows(std::move(out.vertices)) { out.clear(); }
+    ~KeptRows() {
+        if (m_taken) return;
+        m_rows.clear();
+        m_out.vertices = std::move(m_rows);
+    }
+    KeptRows(const KeptRows&) = delete;
+    KeptRows& operator=(const KeptRows&) = delete;
+
+    // Hands `count` floats back to the primitives' rows (old values or zero).
+    void take(size_t count) {
+        m_rows.resize(count);
+        m_out.vertices = std::move(m_rows);
+        m_taken = true;
+    }
+
+private:
+    ScreenPrimitives& m_out;
+    std::vector<float> m_rows;
+    bool m_taken = false;
+};
+
 }  // namespace
 
 void processGeometry(const DrawCall& draw, ScreenPrimitives& out) {
@@ -86,8 +116,10 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out) {
     processGeometry(draw, out, scratch);
 }
 
-void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch, core::WorkerPool* pool) {
-    out.clear();
+void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratch& scratch, core::WorkerPool* pool,
+                     DeferredAssembly* deferred) {
+    KeptRows kept(out);
+    if (deferred) *deferred = DeferredAssembly{};
     const GeometryInput& input = draw.input;
     const uint64_t needed = verticesForPrimitives(input.primitiveType, input.primitiveCount);
     const uint64_t readable = readableVertexEnd(input);
@@ -96,6 +128,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     // The referenced range: the vertices the draw reads, whatever the index
     // order, each processed once.
     uint64_t first = 0, last = 0;
+    bool sequenceChecked = false;
     std::vector<uint32_t>& sequence = scratch.sequence;
     const bool indexed = input.indices.indexSize != 0;
     if (indexed) {
@@ -113,11 +146,8 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
         const bool checked = input.baseVertexIndex + int64_t(rawLo) < lo || input.baseVertexIndex + int64_t(rawHi) > hi;
         first = uint64_t(lo);
         last = uint64_t(hi);
+        sequenceChecked = checked;
         sequence.resize(needed);
-        if (ii.indexSize == 4)
-            indexSequence<uint32_t>(ii.data, needed, input.baseVertexIndex, first, readable, checked, sequence.data());
-        else
-            indexSequence<uint16_t>(ii.data, needed, input.baseVertexIndex, first, readable, checked, sequence.data());
     } else {
         first = input.firstVertex;
         last = std::min<uint64_t>(first + needed, readable);
@@ -127,7 +157,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     if (last - first + 1 > std::numeric_limits<uint32_t>::max() / 2) return;
     const uint32_t count = uint32_t(last - first + 1);
 
-    const TnlSetup setup = makeTnlSetup(input, draw.vertex, draw.primitive);
+    const TnlSetup& setup = scratch.tnl.setup(input, draw.vertex, draw.primitive, draw.versions.geometry);
     ClipSpaceVertices& vertices = scratch.vertices;
     vertices.resize(uint32_t(first), count, setup.components);
     vertices.screenSpace = setup.preTransformed;
@@ -136,8 +166,36 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     const unsigned parts = pool && count >= kPartedVertices ? pool->participants() : 1;
     const ViewportTransform viewport(draw.primitive.viewport);
     const unsigned floatsPerVertex = setup.layout.floatsPerVertex;
-    if (parts > 1) out.vertices.resize(size_t(count) * floatsPerVertex);
+    // The index sequence (sequence[i] = base + index[i] - first) of
+    // [from, to), and the clip status codes of vertices [begin, end).
+    auto fillSequence = [&](uint64_t from, uint64_t to) {
+        if (!indexed || from >= to) return;
+        const IndexInput& ii = input.indices;
+        const uint8_t* bytes = ii.data + from * ii.indexSize;
+        if (ii.indexSize == 4)
+            indexSequence<uint32_t>(bytes, to - from, input.baseVertexIndex, first, readable, sequenceChecked,
+                                    sequence.data() + from);
+        else
+            indexSequence<uint16_t>(bytes, to - from, input.baseVertexIndex, first, readable, sequenceChecked,
+                                    sequence.data() + from);
+    };
+    const bool clipStatus = !setup.preTransformed && draw.primitive.clipping;
+    struct ClipCodeFold {
+        uint32_t unionCodes = 0, intersection = clip::kFrustum | clip::kUserPlanes;
+    };
+    auto foldClipCodes = [&](uint32_t begin, uint32_t end, ClipCodeFold& fold) {
+        for (uint32_t i = begin; i < end; ++i) {
+            fold.unionCodes |= vertices.clipCodes[i];
+            fold.intersection &= vertices.clipCodes[i];
+        }
+    };
+    ClipCodeFold folds[core::kMaxThreads];
+    // With a pool each participant also converts its share of the indices
+    // and folds its part's clip codes: nothing of the vertex stage is left on
+    // one thread but the index range scan.
+    kept.take(size_t(count) * floatsPerVertex);
     auto transform = [&](unsigned p) {
+        fillSequence(sequence.size() * p / parts, sequence.size() * (p + 1) / parts);
         auto boundary = [&](unsigned q) {
             return q == parts ? count : uint32_t(uint64_t(count) * q / parts) & ~(kTnlRangeAlignment - 1);
         };
@@ -145,19 +203,22 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
         if (begin >= end) return;
         runTnl(setup, vertices, begin, end);
         projectVertexRange(vertices, viewport, floatsPerVertex, out.vertices.data(), begin, end);
+        if (clipStatus) foldClipCodes(begin, end, folds[p]);
     };
     if (parts > 1) {
         pool->run(transform);
+        for (unsigned p = 1; p < parts; ++p) {
+            folds[0].unionCodes |= folds[p].unionCodes;
+            folds[0].intersection &= folds[p].intersection;
+        }
     } else {
+        fillSequence(0, sequence.size());
         runTnl(setup, vertices);
+        if (clipStatus) foldClipCodes(0, count, folds[0]);
     }
 
-    if (!setup.preTransformed && draw.primitive.clipping) {
-        uint32_t unionCodes = 0, intersection = clip::kFrustum | clip::kUserPlanes;
-        for (uint32_t i = 0; i < count; ++i) {
-            unionCodes |= vertices.clipCodes[i];
-            intersection &= vertices.clipCodes[i];
-        }
+    if (clipStatus) {
+        const uint32_t unionCodes = folds[0].unionCodes, intersection = folds[0].intersection;
         out.clipCodes = ScreenPrimitives::ClipCodes::Computed;
         out.clipUnion = unionCodes & (clip::kFrustum | clip::kUserPlanes);
         out.clipIntersection = intersection;
@@ -166,7 +227,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     }
 
     out.layout = setup.layout;
-    if (parts == 1) projectVertices(vertices, viewport, floatsPerVertex, out.vertices);
+    if (parts == 1) projectVertexRange(vertices, viewport, floatsPerVertex, out.vertices.data(), 0, count);
 
     AssemblyInput assembly;
     assembly.type = input.primitiveType;
@@ -183,7 +244,24 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     } else {
         assembly.sequenceLength = count;
     }
+    if (deferred) {
+        *deferred = DeferredAssembly{assembly, clipPlanes(setup), &draw.primitive, &vertices};
+        return;
+    }
     assemblePrimitives(assembly, draw.primitive, clipPlanes(setup), vertices, out);
+}
+
+void assemblePart(const DeferredAssembly& deferred, const ScreenPrimitives& shared, uint32_t first, uint32_t last,
+                  ScreenPrimitives& part) {
+    part.clear();
+    part.layout = shared.layout;
+    part.sharedRows = shared.vertices.data();
+    part.sharedCount = shared.vertexCount();
+    if (first >= last) return;
+    AssemblyInput input = deferred.input;
+    input.firstPrimitive = first;
+    input.primitiveCount = last - first;
+    assemblePrimitives(input, *deferred.state, deferred.planes, *deferred.vertices, part);
 }
 
 bool processVertexRange(const DrawCall& draw, uint32_t first, uint32_t count, ClipSpaceVertices& out, VertexLayout& layout) {

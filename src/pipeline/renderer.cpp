@@ -1,9 +1,9 @@
 // One draw, as in the pipeline diagram: geometry, set-up, binning, then each
 // tile's primitives in submission order through rasterisation, pixel shading
 // and the output stage, the tiles shared out among the worker threads. Big
-// draws are also set up and binned in parts, one per thread: a tile then
-// renders part 0's primitives in it, then part 1's, ..., which is submission
-// order again.
+// draws are also assembled, set up and binned in parts, one per thread: a
+// tile then renders part 0's primitives in it, then part 1's, ..., which is
+// submission order again.
 #include "pipeline/renderer.h"
 
 #include <algorithm>
@@ -31,7 +31,8 @@ namespace {
 // than such tiles take (the small_draws scene, whose 8x8 quads straddle tile
 // corners now and then).
 constexpr int64_t kInlinePixels = 2 * int64_t(raster::kTileSize) * raster::kTileSize;
-// Draws with at least this many primitives are set up and binned in parts.
+// Draws with at least this many primitives are assembled, set up and binned
+// in parts.
 constexpr size_t kPartedSetupPrimitives = 1024;
 
 int64_t boundsArea(const raster::SetupBuffer& setup, int64_t limit) {
@@ -100,8 +101,19 @@ struct Renderer::TileWork {
     // (all the mutable state of a tile, one per part), so a tile is one
     // thread's at a time.
     void operator()(unsigned) {
+        render([this] { return next.fetch_add(1, std::memory_order_relaxed); });
+    }
+    // Every tile on the calling thread (a draw rendered inline): no atomic
+    // per tile, which after the kernels' stores was most of this loop's time.
+    void renderInline() {
+        size_t i = 0;
+        render([&i] { return i++; });
+    }
+
+    template <class NextTile>
+    void render(NextTile nextTile) {
         LazyRasterizer rasterizers[kMaxParts];
-        for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < tiles.size();) {
+        for (size_t i; (i = nextTile()) < tiles.size();) {
             const uint32_t tile = tiles[i];
             const PixelRect rect = parts[0].bins.tileRect(tile);
             for (unsigned p = 0; p < partCount; ++p) {
@@ -122,7 +134,7 @@ struct Renderer::TileWork {
 Renderer::Renderer(const RendererOptions& options) : m_reference(options.reference) {
     const unsigned threads = options.reference ? 1 : options.threads;
     if (threads > 1) m_pool = std::make_unique<core::WorkerPool>(threads);
-    m_parts.resize(std::min(threads, kMaxParts));
+    m_parts.resize(threads > 1 ? kMaxParts : 1);
 }
 
 const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& layout, const RasterState& state) {
@@ -136,8 +148,67 @@ const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& 
         cache.flatShading = state.flatShading;
         cache.pointSprite = state.pointSprite;
         cache.valid = true;
+        ++cache.generation;
     }
     return cache.value;
+}
+
+const Renderer::PixelEntry& Renderer::pixelFor(const DrawCall& draw) {
+    const uint64_t version = draw.versions.pixel;
+    if (version != 0) {
+        for (unsigned k = 0; k < kPixelEntries; ++k) {
+            const unsigned i = (m_pixelLast + k) % kPixelEntries;  // the last draw's first
+            if (m_pixel[i].version == version && m_pixel[i].shading) {
+                m_pixelLast = i;
+                return m_pixel[i];
+            }
+        }
+    }
+    PixelEntry& e = m_pixel[m_pixelNext];
+    m_pixelLast = m_pixelNext;
+    m_pixelNext = (m_pixelNext + 1) % kPixelEntries;
+    e.shading.reset();
+    e.state = draw.pixel;
+    e.shading.emplace(e.state);
+    e.wrap = hasCoordinateWrap(e.state);
+    e.version = version;
+    return e;
+}
+
+const output::OutputStage& Renderer::outputStageFor(const DrawCall& draw) {
+    const uint64_t version = draw.versions.output;
+    if (version == 0 || version != m_output.version || !m_output.stage) {
+        m_output.stage.reset();
+        m_output.state = draw.output;
+        m_output.stage.emplace(m_output.state, m_reference);
+        m_output.version = version;
+    }
+    return *m_output.stage;
+}
+
+const kernels::FusedFill* Renderer::fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation) {
+    auto same = [&](const FusedEntry& e) {
+        return e.valid && e.pixel == draw.versions.pixel && e.output == draw.versions.output &&
+               e.interpolation == m_interpolation.generation;
+    };
+    if (draw.versions.pixel != 0 && draw.versions.output != 0) {
+        for (unsigned k = 0; k < kPixelEntries; ++k) {
+            const unsigned i = (m_fusedLast + k) % kPixelEntries;
+            if (same(m_fused[i])) {
+                m_fusedLast = i;
+                return m_fused[i].fill ? &*m_fused[i].fill : nullptr;
+            }
+        }
+    }
+    FusedEntry& e = m_fused[m_fusedNext];
+    m_fusedLast = m_fusedNext;
+    m_fusedNext = (m_fusedNext + 1) % kPixelEntries;
+    e.fill = kernels::FusedFill::choose(draw, interpolation, m_reference);
+    e.pixel = draw.versions.pixel;
+    e.output = draw.versions.output;
+    e.interpolation = m_interpolation.generation;
+    e.valid = true;
+    return e.fill ? &*e.fill : nullptr;
 }
 
 void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_t), void* context) {
@@ -160,26 +231,45 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};
 
-    processGeometry(draw, m_primitives, m_geometry, m_pool.get());  // vertex and primitive stages
+    // Big draws run their primitive stage, set-up and binning in parts, part
+    // p (a range of the draw's primitives) by participant p, from assembly to
+    // bins without waiting for the other parts.
+    const bool parted = m_pool && draw.input.primitiveCount >= kPartedSetupPrimitives;
+    DeferredAssembly deferred;
+    processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
     const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
-    const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;  // D3DRS_WRAPn
+    // The pixel shading (kept while the pixel version is known: the draw's
+    // pixel state is then not read at all) and D3DRS_WRAPn.
+    const PixelEntry& pixel = pixelFor(draw);
+    const PixelState* wrap = pixel.wrap ? &pixel.state : nullptr;
 
-    // Set-up and binning, in parts for big draws (part p by participant p).
-    const size_t count = raster::primitiveCount(m_primitives);
-    const unsigned parts = m_pool && count >= kPartedSetupPrimitives ? unsigned(m_parts.size()) : 1;
-    auto setUp = [&](unsigned p) {
-        if (p >= parts) return;
+    const size_t count = parted ? deferred.input.primitiveCount : raster::primitiveCount(m_primitives);
+    const unsigned parts = parted ? unsigned(m_parts.size()) : 1;
+    auto setUpPart = [&](unsigned p) {
         Part& part = m_parts[p];
         part.setup.clear();
-        raster::setupPrimitiveRange(m_primitives, count * p / parts, count * (p + 1) / parts, draw.raster,
-                                    interpolation, part.setup, wrap);
+        const uint32_t first = uint32_t(count * p / parts), last = uint32_t(count * (p + 1) / parts);
+        if (parted) {
+            assemblePart(deferred, m_primitives, first, last, part.primitives);
+            raster::setupPrimitives(part.primitives, draw.raster, interpolation, part.setup, wrap);
+        } else {
+            raster::setupPrimitiveRange(m_primitives, first, last, draw.raster, interpolation, part.setup, wrap);
+        }
         part.bins.build(part.setup, target.color.width, target.color.height, draw.raster.samples);
     };
     if (parts > 1) {
+        // Parts are taken from a counter: how many primitives of a range
+        // survive culling varies (a sphere's upper half against its lower
+        // half seen from above: 70 % against 30 %), so more parts than
+        // threads keep the threads equally busy.
+        std::atomic<unsigned> nextPart{0};
+        auto setUp = [&](unsigned) {
+            for (unsigned p; (p = nextPart.fetch_add(1, std::memory_order_relaxed)) < parts;) setUpPart(p);
+        };
         m_pool->run(setUp);
     } else {
-        setUp(0);
+        setUpPart(0);
     }
 
     // The tiles any part has primitives in, in row order.
@@ -195,16 +285,16 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     }
     if (tiles.empty()) return outcome;
 
-    const PixelShading shading(draw.pixel);  // kernels chosen once per draw, shared read-only
-    const output::OutputStage output(target, m_reference);
-    const auto fused = kernels::FusedFill::choose(draw, interpolation, m_reference);  // none: the batch path
-    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output},
-                  fused ? &*fused : nullptr};
+    // Kernels chosen once per draw (or kept from the draw before), shared read-only.
+    const PixelShading& shading = *pixel.shading;
+    const output::OutputStage& output = outputStageFor(draw);
+    const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
+    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}, fused};
     const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
     if (m_pool && !small) {
         m_pool->run(work);
     } else {
-        work(0);
+        work.renderInline();
     }
 
     target.color.memory->markChanged();

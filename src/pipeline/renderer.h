@@ -3,13 +3,18 @@
 // spread over the renderer's worker threads.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/worker_pool.h"
 #include "pipeline/draw_call.h"
 #include "pipeline/geometry.h"
+#include "pipeline/kernels/fused_fill.h"
+#include "pipeline/output/output_stage.h"
+#include "pipeline/pixel/pixel_shading.h"
 #include "pipeline/raster/bins.h"
 #include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
@@ -48,10 +53,12 @@ public:
     void forEachBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context);
 
 private:
-    // A big draw's primitives are set up and binned in up to kMaxParts parts,
-    // each by one thread.
+    // A big draw's primitives are assembled, set up and binned in kMaxParts
+    // parts (with a pool), each by one thread, the threads taking parts in
+    // turn.
     static constexpr unsigned kMaxParts = 8;
     struct Part {
+        ScreenPrimitives primitives;  // the part's assembled primitives (parted draws)
         raster::SetupBuffer setup;
         raster::Bins bins;
     };
@@ -62,12 +69,27 @@ private:
     // last draw: runs of small draws share it.
     const raster::DrawInterpolation& interpolationFor(const VertexLayout& layout, const RasterState& state);
 
+    // The draw's pixel shading, output stage and fused fill, kept while the
+    // state versions they are built from (DrawCall::versions) stay the same;
+    // version 0 builds them for the draw alone. Each is built over the
+    // renderer's own copy of its state, which keeps its textures and targets
+    // alive as long as it is kept.
+    struct PixelEntry {
+        uint64_t version = 0;
+        PixelState state;
+        std::optional<PixelShading> shading;
+        bool wrap = false;  // a stage has D3DRS_WRAPn coordinate wrapping
+    };
+    const PixelEntry& pixelFor(const DrawCall& draw);
+    const output::OutputStage& outputStageFor(const DrawCall& draw);
+    const kernels::FusedFill* fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation);
+
     const bool m_reference;
     std::unique_ptr<core::WorkerPool> m_pool;  // null with one thread
     // Per-draw working memory, kept from draw to draw.
     GeometryScratch m_geometry;
     ScreenPrimitives m_primitives;
-    std::vector<Part> m_parts;           // min(threads, kMaxParts)
+    std::vector<Part> m_parts;           // kMaxParts with a pool, else 1
     std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
     std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
     struct {
@@ -76,7 +98,25 @@ private:
         bool flatShading = false;
         bool pointSprite = false;
         raster::DrawInterpolation value;
+        uint64_t generation = 0;  // counts the rebuilds (the fused fill's key)
     } m_interpolation;
+    // A few entries: applications switch between a few textures, each set
+    // a pixel version of its own (api/frozen_state.h).
+    static constexpr unsigned kPixelEntries = 4;
+    std::array<PixelEntry, kPixelEntries> m_pixel;
+    unsigned m_pixelLast = 0, m_pixelNext = 0;  // the last draw's entry; the next one replaced
+    struct {
+        uint64_t version = 0;
+        OutputState state;
+        std::optional<output::OutputStage> stage;
+    } m_output;
+    struct FusedEntry {
+        bool valid = false;
+        uint64_t pixel = 0, output = 0, interpolation = 0;
+        std::optional<kernels::FusedFill> fill;
+    };
+    std::array<FusedEntry, kPixelEntries> m_fused;
+    unsigned m_fusedLast = 0, m_fusedNext = 0;
 };
 
 }  // namespace d3d8cpu::pipeline

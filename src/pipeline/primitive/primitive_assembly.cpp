@@ -35,7 +35,9 @@ public:
           m_out(out),
           m_viewport(state.viewport),
           m_floats(out.layout.floatsPerVertex),
-          m_flat(state.shade == ShadeMode::Flat) {}
+          m_flat(state.shade == ShadeMode::Flat) {
+        refreshProjectedRows();
+    }
 
     void triangle(uint32_t a, uint32_t b, uint32_t c) {
         if (a == kNoVertex || b == kNoVertex || c == kNoVertex) return;
@@ -43,7 +45,7 @@ public:
         if (ca & cb & cc & kRejectMask) return;
         const uint32_t must = (ca | cb | cc) & clip::kMustClip;
         if (must == 0) {
-            const float area = signedArea(m_out.vertex(a), m_out.vertex(b), m_out.vertex(c));
+            const float area = signedArea(projectedRow(a), projectedRow(b), projectedRow(c));
             if (culled(area)) return;
             emitTriangle(a, b, c, true, true, true);
             return;
@@ -109,6 +111,13 @@ public:
     }
 
 private:
+    // The projected post-transform rows (the draw's own, or a part's shared
+    // ones): the rows unclipped primitives index, read without
+    // ScreenPrimitives::vertex's check for a part's appended rows. Appending
+    // rows may move the draw's own, hence the refresh after each append.
+    void refreshProjectedRows() { m_projected = m_out.sharedRows ? m_out.sharedRows : m_out.vertices.data(); }
+    const float* projectedRow(uint32_t index) const { return m_projected + size_t(index) * m_floats; }
+
     // Twice the signed screen area; positive is clockwise on screen (y down).
     static float signedArea(const float* p0, const float* p1, const float* p2) {
         return (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
@@ -183,6 +192,7 @@ private:
             }
             for (unsigned c = 4; c < m_floats; ++c) row[c] = poly[i].v[c];
         }
+        refreshProjectedRows();
         return true;
     }
 
@@ -193,6 +203,7 @@ private:
     const ViewportTransform m_viewport;
     const unsigned m_floats;
     const bool m_flat;
+    const float* m_projected = nullptr;
 };
 
 }  // namespace
@@ -202,27 +213,27 @@ void assemblePrimitives(const AssemblyInput& input, const PrimitiveState& state,
     Assembler assembler(state, planes, vertices, out);
     const uint32_t* seq = input.sequence;
     auto at = [seq](uint64_t i) { return seq ? seq[i] : uint32_t(i); };
-    const uint64_t count = input.primitiveCount;
-    if (verticesForPrimitives(input.type, count) > input.sequenceLength) return;
+    const uint64_t first = input.firstPrimitive, count = input.primitiveCount, end = first + count;
+    if (verticesForPrimitives(input.type, end) > input.sequenceLength) return;
     const bool triangles = input.type == PrimitiveType::TriangleList || input.type == PrimitiveType::TriangleStrip ||
                            input.type == PrimitiveType::TriangleFan;
     if (triangles && state.fill == FillMode::Solid) out.triangles.reserve(out.triangles.size() + count * 3);
     switch (input.type) {
     case PrimitiveType::PointList:
-        for (uint64_t i = 0; i < count; ++i) assembler.point(at(i));
+        for (uint64_t i = first; i < end; ++i) assembler.point(at(i));
         break;
     case PrimitiveType::LineList:
-        for (uint64_t i = 0; i < count; ++i) assembler.line(at(2 * i), at(2 * i + 1));
+        for (uint64_t i = first; i < end; ++i) assembler.line(at(2 * i), at(2 * i + 1));
         break;
     case PrimitiveType::LineStrip:
-        for (uint64_t i = 0; i < count; ++i) assembler.line(at(i), at(i + 1));
+        for (uint64_t i = first; i < end; ++i) assembler.line(at(i), at(i + 1));
         break;
     case PrimitiveType::TriangleList:
-        for (uint64_t i = 0; i < count; ++i) assembler.triangle(at(3 * i), at(3 * i + 1), at(3 * i + 2));
+        for (uint64_t i = first; i < end; ++i) assembler.triangle(at(3 * i), at(3 * i + 1), at(3 * i + 2));
         break;
     case PrimitiveType::TriangleStrip:
         // odd triangles are wound (n+1, n, n+2); rotated to start at vertex n
-        for (uint64_t i = 0; i < count; ++i) {
+        for (uint64_t i = first; i < end; ++i) {
             if (i & 1)
                 assembler.triangle(at(i), at(i + 2), at(i + 1));
             else
@@ -231,7 +242,7 @@ void assemblePrimitives(const AssemblyInput& input, const PrimitiveState& state,
         break;
     case PrimitiveType::TriangleFan:
         // (0, i+1, i+2) rotated to start at vertex i + 1
-        for (uint64_t i = 0; i < count; ++i) assembler.triangle(at(i + 1), at(i + 2), at(0));
+        for (uint64_t i = first; i < end; ++i) assembler.triangle(at(i + 1), at(i + 2), at(0));
         break;
     }
 }

@@ -6,10 +6,17 @@
 #include <cmath>
 #include <utility>
 
+#include <emmintrin.h>
+
 #include "pipeline/raster/setup.h"
 
 namespace d3d8cpu::pipeline::raster {
 namespace {
+
+// toFixed without libm's lrint call: cvtsd2si rounds by the current mode
+// as lrint does (to nearest, ties to even), the same value for every
+// coordinate inside the guard band (|v| * 256 far below 2^31).
+inline int32_t toFixedInBand(float v) { return _mm_cvtsd_si32(_mm_set_sd(static_cast<double>(v) * kSubPixelScale)); }
 
 bool isFinite(const float* v) { return std::isfinite(v[0]) && std::isfinite(v[1]); }
 bool insideGuardBand(const float* v) { return std::fabs(v[0]) <= kGuardBand && std::fabs(v[1]) <= kGuardBand; }
@@ -17,6 +24,11 @@ bool insideGuardBand(const float* v) { return std::fabs(v[0]) <= kGuardBand && s
 // Edges and pixel bounds of the triangle (X[i], Y[i]) in fixed point; false
 // if it has no area or no pixel inside the scissor.
 bool triangleCoverage(const int32_t X[3], const int32_t Y[3], const RasterState& state, PrimitiveSetup& p) {
+    // Bounds first: an eighth of the geometry scene's triangles lie between
+    // pixel centres and need no edges.
+    p.bounds = coveredPixels(std::min({X[0], X[1], X[2]}), std::min({Y[0], Y[1], Y[2]}), std::max({X[0], X[1], X[2]}),
+                             std::max({Y[0], Y[1], Y[2]}), sampleMargin(state), state.scissor);
+    if (p.bounds.empty()) return false;
     const int64_t area = int64_t(X[1] - X[0]) * (Y[2] - Y[0]) - int64_t(X[2] - X[0]) * (Y[1] - Y[0]);
     if (area == 0) return false;
     // With positive area the inside is where every edge function is positive.
@@ -34,9 +46,31 @@ bool triangleCoverage(const int32_t X[3], const int32_t Y[3], const RasterState&
         const bool topLeft = edge.dy < 0 || (edge.dy == 0 && edge.dx > 0);
         if (!topLeft) edge.c -= 1;
     }
-    p.bounds = coveredPixels(std::min({X[0], X[1], X[2]}), std::min({Y[0], Y[1], Y[2]}), std::max({X[0], X[1], X[2]}),
-                             std::max({Y[0], Y[1], Y[2]}), sampleMargin(state), state.scissor);
-    return !p.bounds.empty();
+    return true;
+}
+
+// Tiny triangles often contain no sample at all (a third of those the
+// geometry scene sets up): they are dropped here, before their planes are
+// built, binned and rasterised, by the rasteriser's own inside test (every
+// edge function >= 0 at a sample of a pixel of the bounds; a primitive that
+// covers nothing changes no pixel). Bigger bounds are left to the tiles.
+bool coversNoSample(const PrimitiveSetup& p, const RasterState& state) {
+    constexpr int32_t kMaxSide = 2;
+    if (p.bounds.right - p.bounds.left > kMaxSide || p.bounds.bottom - p.bounds.top > kMaxSide) return false;
+    const uint32_t samples = std::clamp<uint32_t>(state.samples, 1, kMaxSamples);
+    for (uint32_t s = 0; s < samples; ++s) {
+        int64_t c[3];
+        for (int e = 0; e < 3; ++e) c[e] = p.edges[e].pixelConstant(state.sampleOffsets[s]);
+        for (int32_t y = p.bounds.top; y < p.bounds.bottom; ++y) {
+            for (int32_t x = p.bounds.left; x < p.bounds.right; ++x) {
+                bool inside = true;
+                for (int e = 0; e < 3; ++e)
+                    inside &= int64_t(p.edges[e].dx) * y - int64_t(p.edges[e].dy) * x + c[e] >= 0;
+                if (inside) return false;
+            }
+        }
+    }
+    return true;
 }
 
 Gradient triangleGradient(double x[3], double y[3]) {
@@ -111,22 +145,24 @@ void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, 
     const float* v[3] = {primitives.vertex(indices[0]), primitives.vertex(indices[1]), primitives.vertex(indices[2])};
     WrappedRows wrapped;
     wrapped.apply(coordinateWrap, primitives.layout, v, 3);
-    if (!isFinite(v[0]) || !isFinite(v[1]) || !isFinite(v[2])) return;
+    // Inside the guard band implies finite (NaN fails the comparison).
     if (!insideGuardBand(v[0]) || !insideGuardBand(v[1]) || !insideGuardBand(v[2])) {
-        setupClippedTriangle(v, state, layout, out);
+        if (isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2])) setupClippedTriangle(v, state, layout, out);
         return;
     }
     int32_t X[3], Y[3];
     double x[3], y[3];
     for (int i = 0; i < 3; ++i) {
-        X[i] = toFixed(v[i][0]);
-        Y[i] = toFixed(v[i][1]);
+        X[i] = toFixedInBand(v[i][0]);
+        Y[i] = toFixedInBand(v[i][1]);
         x[i] = fromFixed(X[i]);
         y[i] = fromFixed(Y[i]);
     }
-    PrimitiveSetup p{};
+    // Not zeroed (a rep stos per triangle showed in the profile): kind here,
+    // edges and bounds by triangleCoverage, the rest by appendPlanes.
+    PrimitiveSetup p;
     p.kind = PrimitiveKind::Triangle;
-    if (!triangleCoverage(X, Y, state, p)) return;
+    if (!triangleCoverage(X, Y, state, p) || coversNoSample(p, state)) return;
     // Planes over the snapped positions, whose area is the edges' (non-zero).
     appendPlanes(v, triangleGradient(x, y), float(x[0]), float(y[0]), layout, state, nullptr, p, out);
     out.primitives.push_back(p);

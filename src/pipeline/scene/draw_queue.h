@@ -52,11 +52,11 @@ public:
 
     bool deferred() const { return m_deferred; }
 
-    // The slot to freeze the next draw into (waits for room): its output,
-    // raster and pixel parts are reset to their defaults, the rest holds
-    // whatever an earlier draw left (the freeze code resets it). Freezing in
-    // place writes the draw once, on the API thread, and the render thread
-    // reads it where it is.
+    // The slot to freeze the next draw into (waits for room). It holds
+    // whatever an earlier draw left: the freeze code sets every part, or
+    // keeps a state group whose version (DrawCall::versions) it already
+    // holds. Freezing in place writes the draw once, on the API thread, and
+    // the render thread reads it where it is.
     DrawCall& acquire();
     // Queues (or, immediate, renders) the draw frozen into acquire()'s slot.
     // Without commit() the slot is simply given out again.
@@ -74,6 +74,7 @@ public:
 private:
     void renderLoop();
     void release(DrawCall& draw);
+    void releaseShared();
     void wakeRenderThread();
     bool roomFor(uint64_t pending, size_t bytes) const;
     void waitForRoom(uint64_t pending, size_t bytes);
@@ -94,6 +95,8 @@ private:
     std::atomic<bool> m_apiWaiting{false};
     std::atomic<uint64_t> m_waitPending{0};  // the API thread waits for at most this many queued draws
     std::atomic<size_t> m_waitBytes{0};      // ... and this many more bytes to fit
+    uint64_t m_sharedReleased = 0;  // API thread: slots before this let go of their textures and targets
+    DrawCall* m_acquired = nullptr;  // API thread: the slot being frozen into (acquired, not committed)
     ClipStatusChange m_clip;  // the render thread's until finish() has seen every draw rendered
 
     std::mutex m_mutex;
