@@ -7,10 +7,9 @@
 // back buffers traded at Present.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <string>
 
 #include "support/readback.h"
+#include "support/scoped_thread_count.h"
 #include "support/test_device.h"
 
 namespace d3d8cpu::test {
@@ -24,25 +23,6 @@ struct Vertex {
 constexpr DWORD kFvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1;
 constexpr DWORD kClear = 0xff101010;
 constexpr DWORD kRed = 0xffff0000;
-
-// D3D8CPU_THREADS is read when the device is created.
-class ScopedThreads {
-public:
-    explicit ScopedThreads(const char* threads) {
-        if (const char* old = std::getenv("D3D8CPU_THREADS")) m_old = old, m_had = true;
-        setenv("D3D8CPU_THREADS", threads, 1);
-    }
-    ~ScopedThreads() {
-        if (m_had)
-            setenv("D3D8CPU_THREADS", m_old.c_str(), 1);
-        else
-            unsetenv("D3D8CPU_THREADS");
-    }
-
-private:
-    std::string m_old;
-    bool m_had = false;
-};
 
 IDirect3DTexture8* solidTexture(IDirect3DDevice8* device, DWORD color) {
     IDirect3DTexture8* texture = nullptr;
@@ -68,10 +48,10 @@ void drawCell(IDirect3DDevice8* device, unsigned cx, unsigned cy) {
 
 DWORD cell(const png::Image& image, unsigned cx, unsigned cy) { return image.at(int(cx * 4 + 2), int(cy * 4 + 2)); }
 
-class DrawStateVersions : public ::testing::TestWithParam<const char*> {};
+class DrawStateVersions : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(DrawStateVersions, EveryChangeBetweenTwoDrawsIsSeenByTheSecond) {
-    ScopedThreads threads(GetParam());
+    support::ScopedThreadCount threads(GetParam());
     D3D8CPU_DEVICE(device);
     IDirect3DDevice8* d = device.get();
     IDirect3DTexture8* white = solidTexture(d, 0xffffffff);
@@ -135,7 +115,7 @@ TEST_P(DrawStateVersions, EveryChangeBetweenTwoDrawsIsSeenByTheSecond) {
 // draws as in d3d8-bench's small_draws: slots come round again holding the
 // versions of the draws 512 before.
 TEST_P(DrawStateVersions, TexturesSwitchedOverManyQueuedDraws) {
-    ScopedThreads threads(GetParam());
+    support::ScopedThreadCount threads(GetParam());
     D3D8CPU_DEVICE(device);
     IDirect3DDevice8* d = device.get();
     IDirect3DTexture8* white = solidTexture(d, 0xffffffff);
@@ -168,7 +148,7 @@ TEST_P(DrawStateVersions, TexturesSwitchedOverManyQueuedDraws) {
 // Present trades the back buffers' storages, no state changes: the next draw
 // must render into the storage that is now the back buffer's.
 TEST_P(DrawStateVersions, DrawsAfterPresentGoToTheNewBackBuffer) {
-    ScopedThreads threads(GetParam());
+    support::ScopedThreadCount threads(GetParam());
     support::DeviceOptions options;
     options.swapEffect = D3DSWAPEFFECT_FLIP;
     options.backBufferCount = 2;
@@ -188,7 +168,7 @@ TEST_P(DrawStateVersions, DrawsAfterPresentGoToTheNewBackBuffer) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, DrawStateVersions, ::testing::Values("1", "2"));
+INSTANTIATE_TEST_SUITE_P(Threads, DrawStateVersions, ::testing::Values(1u, 2u));
 
 }  // namespace
 }  // namespace d3d8cpu::test

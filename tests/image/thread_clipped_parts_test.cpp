@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "support/readback.h"
+#include "support/scoped_thread_count.h"
 #include "support/test_device.h"
 
 namespace d3d8cpu::test {
@@ -57,27 +57,8 @@ void setCamera(IDirect3DDevice8* device) {
     device->SetTransform(D3DTS_PROJECTION, &proj);
 }
 
-// Sets D3D8CPU_THREADS for the devices created in its lifetime.
-class ThreadCount {
-public:
-    explicit ThreadCount(unsigned threads) {
-        const char* old = std::getenv("D3D8CPU_THREADS");
-        m_had = old != nullptr;
-        if (m_had) m_old = old;
-        setenv("D3D8CPU_THREADS", std::to_string(threads).c_str(), 1);
-    }
-    ~ThreadCount() {
-        if (m_had) setenv("D3D8CPU_THREADS", m_old.c_str(), 1);
-        else unsetenv("D3D8CPU_THREADS");
-    }
-
-private:
-    bool m_had = false;
-    std::string m_old;
-};
-
 std::vector<uint32_t> render(unsigned threads, D3DFILLMODE fill) {
-    ThreadCount count(threads);
+    support::ScopedThreadCount count(threads);
     support::DeviceOptions options;
     options.width = kWidth;
     options.height = kHeight;
@@ -166,7 +147,7 @@ INSTANTIATE_TEST_SUITE_P(Fill, ThreadClippedParts, ::testing::Values(D3DFILL_SOL
 // identity transforms clip space is the position with w = 1: RIGHT x > 1,
 // TOP y > 1, BACK z > 1, FRONT z < 0 (the documented planes).
 D3DCLIPSTATUS8 bigDrawClipStatus(unsigned threads) {
-    ThreadCount count(threads);
+    support::ScopedThreadCount count(threads);
     support::DeviceOptions options;
     options.width = 64;
     options.height = 64;

@@ -6,35 +6,16 @@
 // threads at once, changes the picture.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <string>
 
 #include "example_scenes.h"
 #include "scene.h"
 #include "support/readback.h"
+#include "support/scoped_thread_count.h"
 #include "support/test_device.h"
 
 namespace d3d8cpu::test {
 namespace {
-
-// Sets D3D8CPU_THREADS for the devices created in its lifetime.
-class ThreadCount {
-public:
-    explicit ThreadCount(unsigned threads) {
-        const char* old = std::getenv("D3D8CPU_THREADS");
-        m_had = old != nullptr;
-        if (m_had) m_old = old;
-        setenv("D3D8CPU_THREADS", std::to_string(threads).c_str(), 1);
-    }
-    ~ThreadCount() {
-        if (m_had) setenv("D3D8CPU_THREADS", m_old.c_str(), 1);
-        else unsetenv("D3D8CPU_THREADS");
-    }
-
-private:
-    bool m_had = false;
-    std::string m_old;
-};
 
 constexpr unsigned kThreadCounts[] = {1, 2, 8};
 // Big enough for several rows and columns of 64x64 tiles, small enough to be quick.
@@ -43,7 +24,7 @@ constexpr UINT kBenchWidth = 384, kBenchHeight = 256;
 // One frame of a bench scene as d3d8-bench draws it (two frames, so that state
 // carried from frame to frame is covered); empty when the scene skips.
 png::Image benchFrame(const std::string& name, unsigned threads, std::string& skipped) {
-    ThreadCount count(threads);
+    support::ScopedThreadCount count(threads);
     support::DeviceOptions options;
     options.width = kBenchWidth;
     options.height = kBenchHeight;
@@ -89,7 +70,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BenchSceneThreads, ::testing::ValuesIn(d3d8benc
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 png::Image exampleFrame(const examples::ExampleScene& scene, unsigned threads) {
-    ThreadCount count(threads);
+    support::ScopedThreadCount count(threads);
     IDirect3D8* d3d = Direct3DCreate8(D3D_SDK_VERSION);
     IDirect3DDevice8* device = d3d ? examples::createDevice(d3d) : nullptr;
     png::Image image;
