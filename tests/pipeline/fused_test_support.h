@@ -84,7 +84,9 @@ inline void fillRandom(const RenderTargetView& v, uint32_t seed) {
 
 enum class Path { Generic, FusedSse2, FusedAvx2, FusedAvx512 };
 
-inline void render(const ScreenPrimitives& primitives, const DrawCall& draw, Path path) {
+// `chosen`: a fused fill chosen earlier for this draw, used as it is.
+inline void render(const ScreenPrimitives& primitives, const DrawCall& draw, Path path,
+                   const FusedFill* chosen = nullptr) {
     const raster::DrawInterpolation interpolation = raster::makeInterpolation(primitives.layout, draw.raster);
     raster::SetupBuffer setup;
     raster::setupPrimitives(primitives, draw.raster, interpolation, setup);
@@ -105,7 +107,9 @@ inline void render(const ScreenPrimitives& primitives, const DrawCall& draw, Pat
     raster::TileRasterizer tiles(setup, interpolation, draw.raster, raster::BatchSink{consume, &stages});
     raster::fillBatchDefaults(primitives.layout, false, tiles.batch());
     std::optional<FusedFill> fused;
-    if (path != Path::Generic) {
+    if (chosen) {
+        tiles.setFusedFill(chosen);
+    } else if (path != Path::Generic) {
         fused = FusedFill::choose(draw, interpolation, false);
         ASSERT_TRUE(fused.has_value());
         const kernels::FusedIsa isa = path == Path::FusedSse2   ? kernels::FusedIsa::Sse2

@@ -94,13 +94,15 @@ struct TextureKey {
     TextureFilter filter;
     TextureOp alphaOp;
     ArgSource alphaArg;  // of SELECTARG1
+    bool oneColour = false;  // every texel the same r, g, b (random alphas)
 };
 
 void setTexture(DrawCall& d, const TextureKey& t, uint32_t seed) {
     std::mt19937 rng(seed);
     const uint32_t w = t.clamp ? 20 : 32, h = t.clamp ? 12 : 16;
     std::vector<uint32_t> texels(size_t(w) * h);
-    for (uint32_t& texel : texels) texel = rng();
+    const uint32_t colour = rng() & 0xFFFFFFu;
+    for (uint32_t& texel : texels) texel = t.oneColour ? (rng() & 0xFF000000u) | colour : rng();
     TextureStage& s = d.pixel.stages[0];
     s.texture = makeTexture(TextureType::Texture2D, t.format, {level32(w, h, texels)});
     s.colorOp = TextureOp::Modulate;
@@ -164,6 +166,95 @@ TEST(FusedFill, TexturedGivesTheBatchPathsBits) {
                 expectTexturedBits(key, texture, perspective, Path::FusedAvx2, seed++);
             }
         }
+    }
+}
+
+// A bilinear texture of one colour (an alpha mask) reads its alphas from
+// the table of alpha quads: the batch path's bits still, wrapped and
+// clamped, for every blend; the Linear kernels again once its texels change.
+TEST(FusedFill, OneColourTexturesGiveTheBatchPathsBits) {
+    if (!kernels::cpuSupports(kernels::FusedIsa::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU";
+    const TextureKey textures[] = {
+        {Format::A8R8G8B8, false, TextureFilter::Linear, TextureOp::Modulate, ArgSource::Diffuse, true},
+        {Format::A8R8G8B8, true, TextureFilter::Linear, TextureOp::SelectArg1, ArgSource::Texture, true},
+        {Format::X8R8G8B8, true, TextureFilter::Linear, TextureOp::Modulate, ArgSource::Diffuse, true},
+    };
+    uint32_t seed = 700;
+    for (const TextureKey& texture : textures) {
+        for (const Key& key : {kKeys[0], kKeys[3], kKeys[4], kKeys[5], kKeys[6]}) {
+            for (const bool perspective : {false, true}) {
+                SCOPED_TRACE(testing::Message() << "texture " << unsigned(texture.format) << " clamp " << texture.clamp
+                                                << " target " << unsigned(key.format) << " blend " << unsigned(key.src)
+                                                << "/" << unsigned(key.dst) << " perspective " << perspective);
+                DrawCall d = diffuseDraw(key.format, key.blend, key.src, key.dst);
+                setTexture(d, texture, seed + 3);
+                const ScreenPrimitives primitives = randomTriangles(seed, perspective, true, true);
+                const std::optional<FusedFill> f =
+                    FusedFill::choose(d, raster::makeInterpolation(primitives.layout, d.raster), false);
+                ASSERT_TRUE(f.has_value());
+                EXPECT_TRUE(f->alphaQuads());
+                expectTexturedBits(key, texture, perspective, Path::FusedAvx2, seed++);
+            }
+        }
+    }
+}
+
+TEST(FusedFill, OneColourTablesAreLeftWhenTheTexelsChange) {
+    if (!kernels::cpuSupports(kernels::FusedIsa::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU";
+    const TextureKey texture{Format::A8R8G8B8, false, TextureFilter::Linear, TextureOp::Modulate, ArgSource::Diffuse,
+                             true};
+    const ScreenPrimitives primitives = randomTriangles(31, false, true, true);
+    DrawCall batches = diffuseDraw(Format::X8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::One);
+    setTexture(batches, texture, 32);
+    DrawCall fused = batches;
+    fused.output.color = makeSurface(Format::X8R8G8B8, kWidth, kHeight, 0);
+    const std::optional<FusedFill> f =
+        FusedFill::choose(fused, raster::makeInterpolation(primitives.layout, fused.raster), false);
+    ASSERT_TRUE(f.has_value());
+    ASSERT_TRUE(f->alphaQuads());
+    // As Lock and Unlock would: other colours in the same memory, its version bumped.
+    const TextureLevel& level = batches.pixel.stages[0].texture->level(0, 0);
+    uint8_t* bits = const_cast<uint8_t*>(level.bits());
+    for (uint32_t y = 0; y < level.height; ++y) {
+        for (uint32_t x = 0; x < level.width; x += 3) bits[size_t(y) * level.pitch + size_t(x) * 4] ^= 0x5Au;
+    }
+    const_cast<core::ResourceMemory&>(*level.memory).markChanged();
+    fillRandom(batches.output.color, 33);
+    fillRandom(fused.output.color, 33);
+    render(primitives, batches, Path::Generic);
+    render(primitives, fused, Path::FusedAvx2, &*f);
+    expectSameSurface(batches.output.color, fused.output.color, "pixel");
+}
+
+TEST(FusedFill, OnlySmallOneColourTexturesHaveAlphaQuads) {
+    if (!kernels::cpuSupports(kernels::FusedIsa::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU";
+    const ScreenPrimitives primitives = randomTriangles(41, false, true, true);
+    DrawCall d = diffuseDraw(Format::X8R8G8B8, true, BlendFactor::SrcAlpha, BlendFactor::One);
+    const raster::DrawInterpolation interpolation = raster::makeInterpolation(primitives.layout, d.raster);
+    auto alphaQuads = [&](uint32_t w, uint32_t h, uint32_t second) {
+        std::vector<uint32_t> texels(size_t(w) * h, 0x80FFFFFFu);
+        texels[1] = second;
+        d.pixel.stages[0].texture = argbTexture(w, h, texels);
+        const std::optional<FusedFill> f = FusedFill::choose(d, interpolation, false);
+        return f.has_value() && f->alphaQuads();
+    };
+    setTexture(d, {Format::A8R8G8B8, false, TextureFilter::Linear, TextureOp::Modulate, ArgSource::Diffuse, true}, 42);
+    EXPECT_TRUE(alphaQuads(64, 64, 0x00FFFFFFu));
+    EXPECT_FALSE(alphaQuads(64, 64, 0x80FFFFFEu));  // two colours
+    EXPECT_FALSE(alphaQuads(128, 4, 0x00FFFFFFu));  // wider than the tables go
+    d.pixel.stages[0].sampler.magFilter = d.pixel.stages[0].sampler.minFilter = TextureFilter::Point;
+    EXPECT_FALSE(alphaQuads(16, 16, 0x00FFFFFFu));  // one texel per pixel already
+}
+
+// The fused kernels' v / 255 without a divide (fused_fill_impl.h's decode):
+// v * 65793 / 2^24 plus itself over 2^24, rounded once, is the division's
+// float for every 8-bit v.
+TEST(FusedFill, TheDestinationDecodeIsTheQuotient) {
+    for (uint32_t v = 0; v < 256; ++v) {
+        volatile float f = float(v);
+        const float s = f * (65793.0f / 16777216.0f);
+        const float sum = s + s * (1.0f / 16777216.0f);
+        EXPECT_EQ(sum, f / 255.0f) << v;
     }
 }
 

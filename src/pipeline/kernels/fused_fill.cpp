@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <initializer_list>
 #include <limits>
 
@@ -335,7 +336,68 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
                                               : FusedIsa::Sse2;
     if (rows && cpuSupports(f.m_isa)) f.m_kernels = kernelsFor(f.m_isa, f.m_key);
     if (!f.m_kernels.affine && !f.m_quadKernels.affine) return std::nullopt;
+    if (f.m_kernels.affine && f.m_key.filter == FusedFilter::Linear) {
+        const TextureStage& stage = draw.pixel.stages[0];
+        f.prepareAlphaQuads(stage.texture->level(0, levelRange(stage).first));
+    }
     return chosen;
+}
+
+// A bilinear texture whose texels all have one colour (an alpha mask, say
+// particles' white radial alpha): the colour channels' blend is that colour
+// exactly, and a table gives each texel's four alphas at once, so one
+// gather per eight pixels reads what four did. Up to 64x64 texels (a table
+// of at most 65 rows of 128 entries); built once per frozen state.
+void FusedFill::prepareAlphaQuads(const TextureLevel& level) {
+    const FusedTexture& t = m_target.texture;
+    if (t.width > 64 || t.height > 64) return;
+    auto texel = [&](int32_t x, int32_t y) {
+        uint32_t v;
+        std::memcpy(&v, t.bits + size_t(y) * t.pitch + size_t(x) * 4, 4);
+        return v;
+    };
+    const uint64_t version = level.memory->version();
+    const uint32_t colour = texel(0, 0) & 0xFFFFFFu;
+    for (int32_t y = 0; y < t.height; ++y) {
+        for (int32_t x = 0; x < t.width; ++x) {
+            if ((texel(x, y) & 0xFFFFFFu) != colour) return;
+        }
+    }
+    auto alpha = [&](int32_t x, int32_t y) { return (texel(x, y) >> 24 | uint32_t(t.alphaOr)) & 0xFFu; };
+    // Wrapped: entry (x, y) for texel (x, y). Clamped: entry (j, k) for
+    // texel (j - 1, k - 1), j and k in [0, size]: clamp(i) and clamp(i + 1)
+    // are the clamped neighbours for every i, below 0 and beyond the size too.
+    const bool clamp = m_key.clamp;
+    const int32_t columns = t.width + (clamp ? 1 : 0), rows = t.height + (clamp ? 1 : 0);
+    int32_t shift = 0;
+    while ((1 << shift) < columns) ++shift;
+    std::shared_ptr<uint32_t[]> table(new uint32_t[size_t(rows) << shift]());
+    for (int32_t k = 0; k < rows; ++k) {
+        for (int32_t j = 0; j < columns; ++j) {
+            int32_t x0 = j, x1 = (j + 1) & t.maskU, y0 = k, y1 = (k + 1) & t.maskV;
+            if (clamp) {
+                x0 = std::max(j - 1, 0);
+                x1 = std::min(j, t.width - 1);
+                y0 = std::max(k - 1, 0);
+                y1 = std::min(k, t.height - 1);
+            }
+            table[(size_t(k) << shift) + size_t(j)] =
+                alpha(x0, y0) | alpha(x1, y0) << 8 | alpha(x0, y1) << 16 | alpha(x1, y1) << 24;
+        }
+    }
+    FusedKey key = m_key;
+    key.filter = FusedFilter::LinearAlpha;
+    const FusedKernelPair kernels = kernelsFor(m_isa, key);
+    if (!kernels.affine) return;
+    m_alphaKernels = kernels;
+    m_alphaQuads = std::move(table);
+    m_alphaMemory = level.memory.get();
+    m_alphaVersion = version;
+    m_target.texture.alphaQuads = m_alphaQuads.get();
+    m_target.texture.alphaShift = shift;
+    for (unsigned ch = 0; ch < 3; ++ch) {
+        m_target.texture.colour[ch] = float((colour >> (16 - 8 * ch)) & 0xFFu) * (1.0f / 255.0f);
+    }
 }
 
 bool FusedFill::useIsa(FusedIsa isa) {
@@ -345,6 +407,11 @@ bool FusedFill::useIsa(FusedIsa isa) {
     if (!kernels.affine) return false;
     m_isa = isa;
     m_kernels = kernels;
+    if (m_alphaKernels.affine) {
+        FusedKey key = m_key;
+        key.filter = FusedFilter::LinearAlpha;
+        m_alphaKernels = kernelsFor(isa, key);
+    }
     return true;
 }
 
@@ -428,7 +495,9 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
         (p.perspective ? m_quadKernels.perspective : m_quadKernels.affine)(m_target, t);
         return true;
     }
-    const FusedTriangleFn kernel = p.perspective ? m_kernels.perspective : m_kernels.affine;
+    const FusedKernelPair& kernels =
+        m_alphaKernels.affine && m_alphaMemory->version() == m_alphaVersion ? m_alphaKernels : m_kernels;
+    const FusedTriangleFn kernel = p.perspective ? kernels.perspective : kernels.affine;
     for (int32_t left = r.left; left < r.right; left += kFusedMaxColumns) {
         t.left = left;
         t.right = std::min(r.right, left + kFusedMaxColumns);

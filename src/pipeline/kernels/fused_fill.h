@@ -45,6 +45,10 @@ public:
     bool quads() const { return m_quadKernels.affine != nullptr; }
     // Whether the row kernels (spans of rectangles of kMinPixels or more) draw.
     bool rows() const { return m_kernels.affine != nullptr; }
+    // Whether the bilinear row kernels read a texture of one colour through
+    // its table of alpha quads (FusedFilter::LinearAlpha) while its texels
+    // stay as they were when the draw chose it.
+    bool alphaQuads() const { return m_alphaKernels.affine != nullptr; }
 
     // The instruction set of the kernels: the widest the CPU has (textured:
     // AVX2), unless a test asks for another with useIsa (false: the CPU or
@@ -57,6 +61,7 @@ public:
     FusedFill() = default;
 
 private:
+    void prepareAlphaQuads(const TextureLevel& level);
 
     FusedTarget m_target{};
     FusedKernelPair m_kernels{};      // the row kernels, or none (quad kernels only)
@@ -76,6 +81,13 @@ private:
     FusedQuadShading m_quadShading{};
     // Keep the sampled levels alive as long as the draw (they are the draw's).
     std::shared_ptr<const SampledTexture> m_texture, m_texture1;
+    // LinearAlpha: its row kernels and table, and the texels' version the
+    // table was built from (a Lock keeps the view: a changed version takes
+    // the Linear kernels again).
+    FusedKernelPair m_alphaKernels{};
+    std::shared_ptr<const uint32_t[]> m_alphaQuads;
+    const core::ResourceMemory* m_alphaMemory = nullptr;
+    uint64_t m_alphaVersion = 0;
 };
 
 }  // namespace d3d8cpu::pipeline::kernels

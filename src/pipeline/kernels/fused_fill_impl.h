@@ -35,7 +35,7 @@ constexpr unsigned kLanes = 8;
 
 typedef float Floats __attribute__((vector_size(4 * kLanes)));
 typedef int32_t Ints __attribute__((vector_size(4 * kLanes)));
-typedef double Doubles __attribute__((vector_size(8 * kLanes)));
+typedef double Doubles __attribute__((vector_size(8 * kLanes)));  // depth quantisation
 
 constexpr int32_t kColumns = kFusedMaxColumns + int32_t(kLanes);  // room for the last vector's overhang
 
@@ -90,13 +90,16 @@ D3D8CPU_FUSED_INLINE void storePixels(uint32_t* p, Ints v, int32_t n) {
     else std::memcpy(p, &v, size_t(n) * 4);
 }
 
-// v / 255 of an 8-bit channel, as the format layer's division gives it: the
-// product in double is within 2^-52 of v / 255, which is never that close to
-// the midpoint between two floats (v / 255 has denominator 255), so rounding
-// it to float gives the correctly rounded quotient -- without a divide.
+// v / 255 of an 8-bit channel, the correctly rounded quotient (the format
+// layer's division), in float without a divide: s = v * 65793 / 2^24 is
+// exact (v * 65793 < 2^24) and short of v / 255 by (v / 255) / 2^24; s plus
+// s / 2^24 (exact too) is within 2^-47 of v / 255 relative, while v / 255
+// (denominator 255) lies at least 2^-33 of its value from any midpoint
+// between floats, so the one rounding of the sum gives the quotient's float
+// (checked for all 256 values by kernels_fused_fill_test).
 D3D8CPU_FUSED_INLINE Floats decode(Ints pixels, int shift) {
-    const Doubles v = __builtin_convertvector((pixels >> shift) & splatI(0xFF), Doubles);
-    return __builtin_convertvector(v * splatD(1.0 / 255.0), Floats);
+    const Floats s = __builtin_convertvector((pixels >> shift) & splatI(0xFF), Floats) * splat(65793.0f / 16777216.0f);
+    return s + s * splat(1.0f / 16777216.0f);
 }
 
 // saturate() of output_ops.h as MAXPS then MINPS: MAXPS(f, 0) returns 0 for
@@ -180,33 +183,37 @@ D3D8CPU_FUSED_INLINE Ints address(Ints index, int32_t size, int32_t mask) {
     }
 }
 
-D3D8CPU_FUSED_INLINE Ints gatherTexels(const FusedTexture& t, Ints x, Ints y) {
-    const Ints offset = y * splatI(int32_t(t.pitch)) + (x << 2);
+// The 32-bit words at base + offset (bytes) per lane.
+D3D8CPU_FUSED_INLINE Ints gather32(const uint8_t* base, Ints offset) {
 #if defined(__AVX512F__)
     __m512i o;
     std::memcpy(&o, &offset, sizeof o);
     // The masked form with every lane selected: the plain one starts from an
     // undefined vector, which GCC 12 warns about.
-    const __m512i g = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, o, t.bits, 1);
+    const __m512i g = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, o, base, 1);
     Ints r;
     std::memcpy(&r, &g, sizeof r);
     return r;
 #elif defined(__AVX2__)
     __m256i o;
     std::memcpy(&o, &offset, sizeof o);
-    const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(t.bits), o, 1);
+    const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), o, 1);
     Ints r;
     std::memcpy(&r, &g, sizeof r);
     return r;
 #else
     Ints r;
     for (unsigned k = 0; k < kLanes; ++k) {
-        int32_t texel;
-        std::memcpy(&texel, t.bits + offset[k], 4);
-        r[k] = texel;
+        int32_t word;
+        std::memcpy(&word, base + offset[k], 4);
+        r[k] = word;
     }
     return r;
 #endif
+}
+
+D3D8CPU_FUSED_INLINE Ints gatherTexels(const FusedTexture& t, Ints x, Ints y) {
+    return gather32(t.bits, y * splatI(int32_t(t.pitch)) + (x << 2));
 }
 
 D3D8CPU_FUSED_INLINE void texels(const FusedTexture& t, Ints x, Ints y, Floats (&c)[4]) {
@@ -225,6 +232,21 @@ D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats 
     if constexpr (F == FusedFilter::Point) {
         texels(t, address<kClamp>(floorToInts(x), t.width, t.maskU), address<kClamp>(floorToInts(y), t.height, t.maskV),
                c);
+    } else if constexpr (F == FusedFilter::LinearAlpha) {
+        // Linear's arithmetic on the alpha channel; the colour channels'
+        // four texels are equal, so their blend a + (a - a) t is a exactly.
+        const Floats fx = x - splat(0.5f), fy = y - splat(0.5f);
+        const Ints ix = floorToInts(fx), iy = floorToInts(fy);
+        const Floats tx = saturate(fx - __builtin_convertvector(ix, Floats));
+        const Floats ty = saturate(fy - __builtin_convertvector(iy, Floats));
+        // Clamped tables start at -1 and end at the size (FusedTexture::alphaQuads).
+        const Ints qx = kClamp ? address<true>(ix + splatI(1), t.width + 1, 0) : ix & splatI(t.maskU);
+        const Ints qy = kClamp ? address<true>(iy + splatI(1), t.height + 1, 0) : iy & splatI(t.maskV);
+        const Ints q = gather32(reinterpret_cast<const uint8_t*>(t.alphaQuads), ((qy << t.alphaShift) | qx) << 2);
+        auto alpha = [&](int shift) { return __builtin_convertvector((q >> shift) & splatI(0xFF), Floats); };
+        for (unsigned k = 0; k < 3; ++k) c[k] = splat(t.colour[k]);
+        c[3] = lerp(lerp(alpha(0), alpha(8), tx), lerp(alpha(16), alpha(24), tx), ty) * splat(1.0f / 255.0f);
+        return;
     } else {
         const Floats fx = x - splat(0.5f), fy = y - splat(0.5f);
         const Ints ix = floorToInts(fx), iy = floorToInts(fy);
@@ -388,6 +410,10 @@ FusedKernelPair byTexture([[maybe_unused]] const FusedKey& key) {
     if (key.filter == FusedFilter::Point) {
         return key.clamp ? pairFor<kAlpha, B, N, FusedFilter::Point, true>()
                          : pairFor<kAlpha, B, N, FusedFilter::Point, false>();
+    }
+    if (key.filter == FusedFilter::LinearAlpha) {
+        return key.clamp ? pairFor<kAlpha, B, N, FusedFilter::LinearAlpha, true>()
+                         : pairFor<kAlpha, B, N, FusedFilter::LinearAlpha, false>();
     }
     return key.clamp ? pairFor<kAlpha, B, N, FusedFilter::Linear, true>()
                      : pairFor<kAlpha, B, N, FusedFilter::Linear, false>();

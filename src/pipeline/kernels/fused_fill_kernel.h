@@ -21,7 +21,9 @@ enum class FusedDepth : uint8_t { None, Less, LessEqual, LessNoWrite, LessEqualN
 // The texture stage of the textured fill: none (the colour fill), or stage 0
 // MODULATE(TEXTURE, DIFFUSE) sampled from one A8R8G8B8 / X8R8G8B8 level,
 // point or bilinear, both axes wrapped (power-of-two sizes) or clamped.
-enum class FusedFilter : uint8_t { None, Point, Linear };
+// LinearAlpha is Linear on a level whose texels all have one colour: the
+// four texels' alphas come from FusedTexture::alphaQuads in one load.
+enum class FusedFilter : uint8_t { None, Point, Linear, LinearAlpha };
 
 // The widest span of columns one kernel call covers (a tile's width).
 constexpr int32_t kFusedMaxColumns = 64;
@@ -70,6 +72,13 @@ struct FusedTexture {
     int32_t alphaOr;       // 0xFF for X8R8G8B8 (alpha reads 255), else 0
     bool textureAlpha;     // alpha = texture alpha times ...
     bool diffuseAlpha;     // ... diffuse alpha (either or both)
+    // FusedFilter::LinearAlpha only: per texel (x, y), the alphas of
+    // (x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1) after addressing, in
+    // bytes 0 to 3 of alphaQuads[y << alphaShift | x] (clamped: x and y are
+    // one more, from -1 on); colour[] is every texel's r, g, b over 255.
+    const uint32_t* alphaQuads;
+    int32_t alphaShift;
+    float colour[3];
 };
 
 // A texture stage as the quad kernels sample it: the fast sampler's levels

@@ -65,14 +65,13 @@ inline __m256i quantizeDepth24(__m256 depth) {
     return _mm256_setr_m128i(lo, hi);
 }
 
-// v / 255 of an 8-bit channel through double, as fused_fill_impl.h's decode
-// (the correctly rounded quotient, the format layer's value).
+// v / 255 of an 8-bit channel, the correctly rounded quotient, as
+// fused_fill_impl.h's decode: v * 65793 / 2^24 (exact) plus itself over
+// 2^24, rounded once.
 inline __m256 decode8(__m256i pixels, int shift) {
     const __m256i v = _mm256_and_si256(_mm256_srl_epi32(pixels, _mm_cvtsi32_si128(shift)), _mm256_set1_epi32(0xFF));
-    const __m256d k = _mm256_set1_pd(1.0 / 255.0);
-    const __m128 lo = _mm256_cvtpd_ps(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_castsi256_si128(v)), k));
-    const __m128 hi = _mm256_cvtpd_ps(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_extracti128_si256(v, 1)), k));
-    return _mm256_setr_m128(lo, hi);
+    const __m256 s = _mm256_mul_ps(_mm256_cvtepi32_ps(v), _mm256_set1_ps(65793.0f / 16777216.0f));
+    return _mm256_add_ps(s, _mm256_mul_ps(s, _mm256_set1_ps(1.0f / 16777216.0f)));
 }
 
 inline __m256i encode8(__m256 f) {

@@ -62,9 +62,13 @@ inline __m128 factor4(__m128 s, __m128 sa) {
     (void)s;
 }
 
+// fromUnorm8's v / 255 without a divide: v * 65793 / 2^24 (exact) plus
+// itself over 2^24, rounded once, is the correctly rounded quotient for
+// every v (fused_fill_impl.h's decode says why).
 inline __m128 decode4(__m128i pixels, int shift) {
     const __m128i channel = _mm_and_si128(_mm_srli_epi32(pixels, shift), _mm_set1_epi32(0xFF));
-    return _mm_div_ps(_mm_cvtepi32_ps(channel), _mm_set1_ps(255.0f));
+    const __m128 s = _mm_mul_ps(_mm_cvtepi32_ps(channel), _mm_set1_ps(65793.0f / 16777216.0f));
+    return _mm_add_ps(s, _mm_mul_ps(s, _mm_set1_ps(1.0f / 16777216.0f)));
 }
 
 // unorm8() of saturated values: the signed truncation of f * 255 + 0.5.
