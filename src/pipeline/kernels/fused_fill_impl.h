@@ -78,16 +78,46 @@ D3D8CPU_FUSED_INLINE int64_t floorDivide(int64_t a, int64_t b) {
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
+// The first n pixels at p (the rest of the lanes 0), and back. A span's
+// last vector takes masked loads and stores where the ISA has them (a
+// variable-length copy through the stack stalled on store forwarding);
+// masked-out lanes are neither read nor written.
 D3D8CPU_FUSED_INLINE Ints loadPixels(const uint32_t* p, int32_t n) {
     Ints v = splatI(0);
-    if (n == int32_t(kLanes)) std::memcpy(&v, p, sizeof v);
-    else std::memcpy(&v, p, size_t(n) * 4);
+    if (n == int32_t(kLanes)) {
+        std::memcpy(&v, p, sizeof v);
+        return v;
+    }
+#if defined(__AVX512F__)
+    const __m512i m = _mm512_maskz_loadu_epi32(__mmask16((1u << n) - 1), p);
+    std::memcpy(&v, &m, sizeof v);
+#elif defined(__AVX2__)
+    const __m256i mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    const __m256i m = _mm256_maskload_epi32(reinterpret_cast<const int*>(p), mask);
+    std::memcpy(&v, &m, sizeof v);
+#else
+    std::memcpy(&v, p, size_t(n) * 4);
+#endif
     return v;
 }
 
 D3D8CPU_FUSED_INLINE void storePixels(uint32_t* p, Ints v, int32_t n) {
-    if (n == int32_t(kLanes)) std::memcpy(p, &v, sizeof v);
-    else std::memcpy(p, &v, size_t(n) * 4);
+    if (n == int32_t(kLanes)) {
+        std::memcpy(p, &v, sizeof v);
+        return;
+    }
+#if defined(__AVX512F__)
+    __m512i m;
+    std::memcpy(&m, &v, sizeof m);
+    _mm512_mask_storeu_epi32(p, __mmask16((1u << n) - 1), m);
+#elif defined(__AVX2__)
+    __m256i m;
+    std::memcpy(&m, &v, sizeof m);
+    const __m256i mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    _mm256_maskstore_epi32(reinterpret_cast<int*>(p), mask, m);
+#else
+    std::memcpy(p, &v, size_t(n) * 4);
+#endif
 }
 
 // v / 255 of an 8-bit channel, the correctly rounded quotient (the format
