@@ -118,42 +118,10 @@ inline __m256 isotropicLod8(__m256 x, float bias) {
     return _mm256_min_ps(_mm256_max_ps(r, _mm256_set1_ps(-64.0f)), _mm256_set1_ps(64.0f));
 }
 
-// floorToInt (sampler_math.h).
-inline int32_t floorScalar(float f) {
-    f = f > -1.0e9f ? f : -1.0e9f;
-    f = f < 1.0e9f ? f : 1.0e9f;
-    const int32_t i = int32_t(f);
-    return float(i) > f ? i - 1 : i;
-}
-
-inline uint32_t clampLevel(int32_t level, const FusedStageTexture& s) {
-    if (level <= int32_t(s.firstLevel)) return s.firstLevel;
-    if (level >= int32_t(s.lastLevel)) return s.lastLevel;
-    return uint32_t(level);
-}
-
-// selectLevels4 and sampleWide's plan for one quad at `lod`.
-inline Plan planFor(const FusedStageTexture& s, float lod) {
-    if (!(lod > 0.0f)) return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear);
-    if (s.mipFilter == 1) {
-        const uint32_t level = clampLevel(floorScalar(lod + 0.5f), s);
-        return makePlan(level, level, 0.0f, s.minLinear);
-    }
-    if (s.mipFilter == 2) {
-        const int32_t base = floorScalar(lod);
-        const uint32_t level0 = clampLevel(base, s), level1 = clampLevel(base + 1, s);
-        return makePlan(level0, level1, level0 == level1 ? 0.0f : lod - float(base), s.minLinear);
-    }
-    return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.minLinear);
-}
-
-// The plans of the two quads of (u, v) (chooseBatchLods' derivatives: top
-// right and bottom left minus top left, in level-0 texels).
-inline void plans(const FusedStageTexture& s, __m256 u, __m256 v, Plan (&out)[2]) {
-    if (!s.needsLod) {
-        out[0] = out[1] = makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear);
-        return;
-    }
+// The level-of-detail input of the two quads of (u, v) (chooseBatchLods'
+// derivatives: top right and bottom left minus top left, in level-0
+// texels): max(lengthY, lengthX), quad 0's in lanes 0-3, quad 1's in 4-7.
+inline __m256 majorLengths(const FusedStageTexture& s, __m256 u, __m256 v) {
     const __m256i tl = _mm256_setr_epi32(0, 0, 0, 0, 4, 4, 4, 4);
     const __m256i tr = _mm256_setr_epi32(1, 1, 1, 1, 5, 5, 5, 5);
     const __m256i bl = _mm256_setr_epi32(2, 2, 2, 2, 6, 6, 6, 6);
@@ -166,9 +134,52 @@ inline void plans(const FusedStageTexture& s, __m256 u, __m256 v, Plan (&out)[2]
     const __m256 zero = _mm256_setzero_ps();
     const __m256 lengthX = _mm256_add_ps(_mm256_add_ps(zero, _mm256_mul_ps(dxu, dxu)), _mm256_mul_ps(dxv, dxv));
     const __m256 lengthY = _mm256_add_ps(_mm256_add_ps(zero, _mm256_mul_ps(dyu, dyu)), _mm256_mul_ps(dyv, dyv));
-    const __m256 lod = isotropicLod8(_mm256_max_ps(lengthY, lengthX), s.lodBias);
-    out[0] = planFor(s, _mm256_cvtss_f32(lod));
-    out[1] = planFor(s, _mm_cvtss_f32(_mm256_extractf128_ps(lod, 1)));
+    return _mm256_max_ps(lengthY, lengthX);
+}
+
+// floorToInt (sampler_math.h) per lane: the +-1e9 clamps (NaN reads the
+// low one), truncation, one less where that rounded up.
+inline __m256i floor8(__m256 f) {
+    f = _mm256_blendv_ps(_mm256_set1_ps(-1.0e9f), f, _mm256_cmp_ps(f, _mm256_set1_ps(-1.0e9f), _CMP_GT_OQ));
+    f = _mm256_blendv_ps(_mm256_set1_ps(1.0e9f), f, _mm256_cmp_ps(f, _mm256_set1_ps(1.0e9f), _CMP_LT_OQ));
+    const __m256i i = _mm256_cvttps_epi32(f);
+    return _mm256_add_epi32(i, _mm256_castps_si256(_mm256_cmp_ps(_mm256_cvtepi32_ps(i), f, _CMP_GT_OQ)));
+}
+
+// selectLevels4 and sampleWide's plan (makePlan's key and fraction) for
+// eight quads at once, lane by lane: levels clamped to [first, last]
+// (first <= last), MIPFILTER POINT's level the floor of lod + 0.5,
+// LINEAR's the floor and the next with the fraction lod - floor (0 where
+// both clamp to one level); a plan blends where its levels differ and the
+// fraction is above 0; lod not above 0 magnifies from the first level.
+inline void plans8(const FusedStageTexture& s, __m256 lod, uint32_t (&keys)[8], float (&fractions)[8]) {
+    const __m256i first = _mm256_set1_epi32(int32_t(s.firstLevel)), last = _mm256_set1_epi32(int32_t(s.lastLevel));
+    auto clampLevel = [&](__m256i level) { return _mm256_min_epi32(_mm256_max_epi32(level, first), last); };
+    __m256i level0 = first, level1 = first;
+    __m256 fraction = _mm256_setzero_ps();
+    if (s.mipFilter == 1) {
+        level0 = level1 = clampLevel(floor8(_mm256_add_ps(lod, _mm256_set1_ps(0.5f))));
+    } else if (s.mipFilter == 2) {
+        const __m256i base = floor8(lod);
+        level0 = clampLevel(base);
+        level1 = clampLevel(_mm256_add_epi32(base, _mm256_set1_epi32(1)));
+        fraction = _mm256_andnot_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(level0, level1)),
+                                    _mm256_sub_ps(lod, _mm256_cvtepi32_ps(base)));
+    }
+    const __m256 minify = _mm256_cmp_ps(lod, _mm256_setzero_ps(), _CMP_GT_OQ);
+    const __m256i minifyI = _mm256_castps_si256(minify);
+    level0 = _mm256_blendv_epi8(first, level0, minifyI);
+    level1 = _mm256_blendv_epi8(first, level1, minifyI);
+    fraction = _mm256_and_ps(fraction, minify);
+    const __m256i linear = _mm256_blendv_epi8(_mm256_set1_epi32(s.magLinear ? 1 << 16 : 0),
+                                              _mm256_set1_epi32(s.minLinear ? 1 << 16 : 0), minifyI);
+    const __m256i blend = _mm256_andnot_si256(
+        _mm256_cmpeq_epi32(level0, level1), _mm256_castps_si256(_mm256_cmp_ps(fraction, _mm256_setzero_ps(), _CMP_GT_OQ)));
+    const __m256i second = _mm256_blendv_epi8(level0, level1, blend);
+    const __m256i key = _mm256_or_si256(_mm256_or_si256(level0, _mm256_slli_epi32(second, 8)),
+                                        _mm256_or_si256(linear, _mm256_and_si256(blend, _mm256_set1_epi32(1 << 17))));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(keys), key);
+    _mm256_storeu_ps(fractions, fraction);
 }
 
 // The fast sampler's wide kernel on lanes that share one plan's levels and
@@ -366,15 +377,47 @@ struct QuadPair {
     Plan p0[2], p1[2];
 };
 
+// The plans of one stage for up to four pairs of quads: their lengths
+// packed two lanes per pair (quad 0's, quad 1's), so that one level of
+// detail and one plan choice serve eight quads.
 template <bool kPerspective>
-inline void planPair(const FusedTriangle& t, QuadPair& pair) {
+inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const FusedPlane (&uv)[2], QuadPair* pairs,
+                      unsigned count, unsigned stage) {
+    auto plansOf = [&](unsigned i) { return stage == 0 ? pairs[i].p0 : pairs[i].p1; };
+    if (!s.needsLod) {
+        const Plan p = makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear);
+        for (unsigned i = 0; i < count; ++i) plansOf(i)[0] = plansOf(i)[1] = p;
+        return;
+    }
+    __m256 packed = _mm256_set1_ps(1.0f);  // lanes of absent pairs: computed, not read
+    for (unsigned i = 0; i < count; ++i) {
+        const Interpolation<kPerspective> attribute(t, pairs[i].x, pairs[i].y);
+        const __m256 major = majorLengths(s, attribute(uv[0], true), attribute(uv[1], true));
+        // lane 0 to lane 2i, lane 4 to lane 2i + 1
+        const __m256i to = _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4);
+        const __m256 moved = _mm256_permutevar8x32_ps(major, to);
+        const __m256 lanes = _mm256_castsi256_ps(_mm256_cmpeq_epi32(
+            _mm256_srli_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), 1), _mm256_set1_epi32(int32_t(i))));
+        packed = _mm256_blendv_ps(packed, moved, lanes);
+    }
+    alignas(32) uint32_t keys[8];
+    alignas(32) float fractions[8];
+    plans8(s, isotropicLod8(packed, s.lodBias), keys, fractions);
+    for (unsigned i = 0; i < count; ++i) {
+        Plan* p = plansOf(i);
+        p[0] = Plan{keys[2 * i], fractions[2 * i]};
+        p[1] = Plan{keys[2 * i + 1], fractions[2 * i + 1]};
+    }
+}
+
+template <bool kPerspective>
+inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
     const FusedQuadShading& q = *t.quads;
-    const Interpolation<kPerspective> attribute(t, pair.x, pair.y);
-    plans(q.stage[0], attribute(t.uv[0], true), attribute(t.uv[1], true), pair.p0);
+    planStage<kPerspective>(t, q.stage[0], t.uv, pairs, count, 0);
     if (q.secondStage) {
-        plans(q.stage[1], attribute(t.uv1[0], true), attribute(t.uv1[1], true), pair.p1);
+        planStage<kPerspective>(t, q.stage[1], t.uv1, pairs, count, 1);
     } else {
-        pair.p1[0] = pair.p1[1] = Plan{0, 0.0f};
+        for (unsigned i = 0; i < count; ++i) pairs[i].p1[0] = pairs[i].p1[1] = Plan{0, 0.0f};
     }
 }
 
@@ -425,7 +468,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     QuadPair pairs[kPairs];
     unsigned pairCount = 0;
     auto drain = [&] {
-        for (unsigned i = 0; i < pairCount; ++i) planPair<kPerspective>(t, pairs[i]);
+        planPairs<kPerspective>(t, pairs, pairCount);
         for (unsigned i = 0; i < pairCount; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
         pairCount = 0;
     };
