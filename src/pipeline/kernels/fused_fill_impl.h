@@ -10,6 +10,8 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "pipeline/kernels/fused_fill_kernel.h"
@@ -194,9 +196,13 @@ D3D8CPU_FUSED_INLINE Ints shade(const Floats (&c)[4], Ints old) {
 // lane for lane: floor with the +-1e9 clamp (MAXPS, MINPS order, NaN reads
 // the low clamp), weights clamped to [0, 1], raw 0..255 texels blended as
 // a + (b - a) t, one scale by 1/255 at the end.
-D3D8CPU_FUSED_INLINE Ints floorToInts(Floats x) {
-    x = select(x > splat(-1.0e9f), x, splat(-1.0e9f));
-    x = select(x < splat(1.0e9f), x, splat(1.0e9f));
+D3D8CPU_FUSED_INLINE Ints floorToInts(Floats x, bool bounded = false) {
+    // bounded: every lane is known finite and within +-1e8, where the
+    // clamps change nothing.
+    if (!bounded) {
+        x = select(x > splat(-1.0e9f), x, splat(-1.0e9f));
+        x = select(x < splat(1.0e9f), x, splat(1.0e9f));
+    }
     const Ints i = __builtin_convertvector(x, Ints);
     return i + (Ints)(__builtin_convertvector(i, Floats) > x);
 }
@@ -257,7 +263,8 @@ D3D8CPU_FUSED_INLINE void texels(const FusedTexture& t, Ints x, Ints y, Floats (
 D3D8CPU_FUSED_INLINE Floats lerp(Floats a, Floats b, Floats t) { return a + (b - a) * t; }
 
 template <FusedFilter F, bool kClamp>
-D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats v, Floats (&c)[4]) {
+D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats v, Floats (&c)[4],
+                                        bool bounded = false) {
     const Floats x = u * splat(float(t.width)), y = v * splat(float(t.height));
     if constexpr (F == FusedFilter::Point) {
         texels(t, address<kClamp>(floorToInts(x), t.width, t.maskU), address<kClamp>(floorToInts(y), t.height, t.maskV),
@@ -266,7 +273,7 @@ D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats 
         // Linear's arithmetic on the alpha channel; the colour channels'
         // four texels are equal, so their blend a + (a - a) t is a exactly.
         const Floats fx = x - splat(0.5f), fy = y - splat(0.5f);
-        const Ints ix = floorToInts(fx), iy = floorToInts(fy);
+        const Ints ix = floorToInts(fx, bounded), iy = floorToInts(fy, bounded);
         const Floats tx = saturate(fx - __builtin_convertvector(ix, Floats));
         const Floats ty = saturate(fy - __builtin_convertvector(iy, Floats));
         // Clamped tables start at -1 and end at the size (FusedTexture::alphaQuads).
@@ -321,6 +328,22 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
         for (unsigned p = 0; p < kPlaneCount; ++p) {
             if (used[p]) store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
         }
+    }
+    // LinearAlpha, affine: whether u * width and v * height stay within
+    // +-1e8 over the piece and the last vector's overhang (the planes' terms
+    // bounded in double, with room for the float roundings), so the floor
+    // may skip its +-1e9 clamps.
+    bool bounded = false;
+    if constexpr (F == FusedFilter::LinearAlpha && !kPerspective) {
+        const double fx =
+            std::max(std::fabs(double(t.left) - t.x0), std::fabs(double(t.right) + kLanes - t.x0)) + 1.0;
+        const double fy = std::max(std::fabs(double(t.top) - t.y0), std::fabs(double(t.bottom) - t.y0)) + 1.0;
+        auto within = [&](const FusedPlane& p, int32_t size) {
+            const double b = (std::fabs(double(p.a)) + std::fabs(double(p.dadx)) * fx + std::fabs(double(p.dady)) * fy) *
+                             double(size);
+            return b < 1.0e8;  // false for NaN
+        };
+        bounded = within(t.uv[0], target.texture.width) && within(t.uv[1], target.texture.height);
     }
     Ints smooth[4];
     for (unsigned c = 0; c < 4; ++c) smooth[c] = splatI(t.smooth[c] ? -1 : 0);
@@ -411,7 +434,7 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
                     v = v * w;
                 }
                 Floats tex[4];
-                sampleTexture<F, kClamp>(target.texture, u, v, tex);
+                sampleTexture<F, kClamp>(target.texture, u, v, tex, bounded);
                 for (unsigned ch = 0; ch < 3; ++ch) c[ch] = tex[ch] * c[ch];
                 c[3] = select(textureAlpha, tex[3], splat(1.0f)) * select(diffuseAlpha, c[3], splat(1.0f));
             }
