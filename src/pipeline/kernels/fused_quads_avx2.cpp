@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "pipeline/pixel/sampler_fast_avx2_ops.h"
+#include "pipeline/pixel/sampler_math.h"
 
 namespace d3d8cpu::pipeline::kernels {
 namespace {
@@ -104,11 +105,9 @@ inline __m256 isotropicLod8(__m256 x, float bias) {
     const __m256 m = _mm256_castsi256_ps(
         _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
     const __m256 t = _mm256_sub_ps(m, _mm256_set1_ps(1.0f));
-    __m256 p = _mm256_add_ps(_mm256_set1_ps(0.121902015f), _mm256_mul_ps(t, _mm256_set1_ps(-0.0260617977f)));
-    p = _mm256_add_ps(_mm256_set1_ps(-0.277352926f), _mm256_mul_ps(t, p));
-    p = _mm256_add_ps(_mm256_set1_ps(0.456888664f), _mm256_mul_ps(t, p));
-    p = _mm256_add_ps(_mm256_set1_ps(-0.717897279f), _mm256_mul_ps(t, p));
-    p = _mm256_add_ps(_mm256_set1_ps(1.44251696f), _mm256_mul_ps(t, p));
+    const float* c = sampler::kLog2Mantissa;
+    __m256 p = _mm256_add_ps(_mm256_set1_ps(c[4]), _mm256_mul_ps(t, _mm256_set1_ps(c[5])));
+    for (int i = 3; i >= 0; --i) p = _mm256_add_ps(_mm256_set1_ps(c[i]), _mm256_mul_ps(t, p));
     __m256 r = _mm256_add_ps(exponent, _mm256_mul_ps(t, p));
     const __m256 finite = _mm256_cmp_ps(x, _mm256_set1_ps(std::numeric_limits<float>::infinity()), _CMP_LT_OQ);
     r = _mm256_blendv_ps(_mm256_set1_ps(64.0f), r, finite);

@@ -9,6 +9,13 @@
 
 namespace d3d8cpu::pipeline::sampler {
 
+// log2(1 + t) ~ t * (c0 + t * (c1 + ... + t * c5)) for t in [0, 1): the
+// least-squares polynomial of the level of detail's mantissa. One list for
+// the scalar, SSE2 and AVX2 levels of detail, evaluated innermost first
+// (c4 + t * c5 first), so that all three give the same bits.
+inline constexpr float kLog2Mantissa[6] = {1.44251696f,  -0.717897279f, 0.456888664f,
+                                           -0.277352926f, 0.121902015f,  -0.0260617977f};
+
 // NaN reads as the low clamp; huge values are clamped before the
 // conversion (the order of SSE's max/min, so SIMD code matches). Written
 // without std::floor (a library call without SSE4.1); exact for every float

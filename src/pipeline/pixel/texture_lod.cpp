@@ -29,9 +29,8 @@ float fastLog2(float x) {
     float m;
     std::memcpy(&m, &bits, sizeof m);
     const float t = m - 1.0f;
-    const float p =
-        t * (1.44251696f +
-             t * (-0.717897279f + t * (0.456888664f + t * (-0.277352926f + t * (0.121902015f + t * -0.0260617977f)))));
+    const float* c = sampler::kLog2Mantissa;
+    const float p = t * (c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5])))));
     return float(exponent) + p;
 }
 
@@ -64,11 +63,9 @@ void isotropicLods4(const SamplerBinding& b, const float* majorSquared, float* l
     const __m128 m = _mm_castsi128_ps(
         _mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x007fffff)), _mm_set1_epi32(0x3f800000)));
     const __m128 t = _mm_sub_ps(m, _mm_set1_ps(1.0f));
-    __m128 p = _mm_add_ps(_mm_set1_ps(0.121902015f), _mm_mul_ps(t, _mm_set1_ps(-0.0260617977f)));
-    p = _mm_add_ps(_mm_set1_ps(-0.277352926f), _mm_mul_ps(t, p));
-    p = _mm_add_ps(_mm_set1_ps(0.456888664f), _mm_mul_ps(t, p));
-    p = _mm_add_ps(_mm_set1_ps(-0.717897279f), _mm_mul_ps(t, p));
-    p = _mm_add_ps(_mm_set1_ps(1.44251696f), _mm_mul_ps(t, p));
+    const float* c = sampler::kLog2Mantissa;
+    __m128 p = _mm_add_ps(_mm_set1_ps(c[4]), _mm_mul_ps(t, _mm_set1_ps(c[5])));
+    for (int i = 3; i >= 0; --i) p = _mm_add_ps(_mm_set1_ps(c[i]), _mm_mul_ps(t, p));
     __m128 r = _mm_add_ps(exponent, _mm_mul_ps(t, p));
     const __m128 finite = _mm_cmplt_ps(x, _mm_set1_ps(std::numeric_limits<float>::infinity()));
     r = _mm_or_ps(_mm_and_ps(finite, r), _mm_andnot_ps(finite, _mm_set1_ps(64.0f)));
