@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
-#include <initializer_list>
 #include <limits>
 
 #include "pipeline/output/output_stage.h"
@@ -421,22 +421,30 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     if (!byRows && !m_quadKernels.affine) return false;
     FusedTriangle t;
     t.edgeCount = 0;
-    // The quad kernels' box: whole pairs of quads from the even corner.
-    const int32_t x0 = r.left & ~1, y0 = r.top & ~1;
-    const int32_t xLast = x0 + ((r.right - x0 + 3) & ~3) - 1, yLast = y0 + ((r.bottom - y0 + 1) & ~1) - 1;
+    const int64_t width1 = r.right - 1 - r.left, height1 = r.bottom - 1 - r.top;
     for (const raster::EdgeFunction& e : p.edges) {
-        const int64_t c = e.pixelConstant(m_offset);
-        auto at = [&](int32_t x, int32_t y) { return c + int64_t(e.dx) * y - int64_t(e.dy) * x; };
-        const int64_t f[4] = {at(r.left, r.top), at(r.right - 1, r.top), at(r.left, r.bottom - 1),
-                              at(r.right - 1, r.bottom - 1)};
-        // A linear function is extreme at the rectangle's corners.
-        if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0 && f[3] >= 0) continue;
-        if (f[0] < 0 && f[1] < 0 && f[2] < 0 && f[3] < 0) return true;
+        // pixelConstant: the floor of the division by kSubPixelScale (256) is
+        // the arithmetic shift.
+        static_assert(raster::kSubPixelScale == 256);
+        const int64_t c = (e.c + int64_t(e.dx) * m_offset.y - int64_t(e.dy) * m_offset.x) >> 8;
+        // A linear function is extreme at the rectangle's corners: the value
+        // at the top left plus the negative (lo) or positive (hi) parts of
+        // the steps across the rectangle.
+        const int64_t corner = c + int64_t(e.dx) * r.top - int64_t(e.dy) * r.left;
+        const int64_t across = -int64_t(e.dy) * width1, down = int64_t(e.dx) * height1;
+        const int64_t lo = corner + std::min<int64_t>(across, 0) + std::min<int64_t>(down, 0);
+        const int64_t hi = corner + std::max<int64_t>(across, 0) + std::max<int64_t>(down, 0);
+        if (lo >= 0) continue;
+        if (hi < 0) return true;
         if (!byRows) {
-            // The quad kernels step edge values in 32 bits (an edge that
-            // crosses a tile inside the guard band always fits).
-            for (const int64_t v : {at(x0, y0), at(xLast, y0), at(x0, yLast), at(xLast, yLast)}) {
-                if (v < std::numeric_limits<int32_t>::min() || v > std::numeric_limits<int32_t>::max()) return false;
+            // The quad kernels step edge values in 32 bits over their box,
+            // which reaches at most 1 column left of the rectangle, 3 right,
+            // 1 row up and 1 down (an edge that crosses a tile inside the
+            // guard band always fits). A bound, not the exact box: a piece
+            // refused here goes to the batch path, which gives the same bits.
+            const int64_t margin = 3 * int64_t(std::abs(e.dy)) + int64_t(std::abs(e.dx));
+            if (lo - margin < std::numeric_limits<int32_t>::min() || hi + margin > std::numeric_limits<int32_t>::max()) {
+                return false;
             }
         }
         t.edgeC[t.edgeCount] = c;

@@ -453,11 +453,6 @@ template <FusedDepth D, bool kPerspective>
 void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const __m256i laneX = _mm256_setr_epi32(0, 1, 0, 1, 2, 3, 2, 3);
     const __m256i laneY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
-    __m256i offsets[3];
-    for (uint32_t e = 0; e < t.edgeCount; ++e) {
-        offsets[e] = _mm256_sub_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(t.edgeDx[e]), laneY),
-                                      _mm256_mullo_epi32(_mm256_set1_epi32(t.edgeDy[e]), laneX));
-    }
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
@@ -497,13 +492,19 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
         add(x, y, bits);
     };
     // Edge values stepped in registers: FusedFill::triangle checked that
-    // every lane's value fits in 32 bits.
+    // every lane's value fits in 32 bits. Always three edges, the absent ones
+    // 0 everywhere (inside), so the loops below have a fixed length and the
+    // values stay in registers.
     __m256i rowEdge[3], rowStep[3], columnStep[3];
-    for (uint32_t e = 0; e < t.edgeCount; ++e) {
-        const int64_t v = t.edgeC[e] + int64_t(t.edgeDx[e]) * y0 - int64_t(t.edgeDy[e]) * x0;
-        rowEdge[e] = _mm256_add_epi32(_mm256_set1_epi32(int32_t(v)), offsets[e]);
-        rowStep[e] = _mm256_set1_epi32(int32_t(uint32_t(t.edgeDx[e]) * 2u));
-        columnStep[e] = _mm256_set1_epi32(int32_t(uint32_t(t.edgeDy[e]) * 4u));
+    for (uint32_t e = 0; e < 3; ++e) {
+        const bool present = e < t.edgeCount;
+        const int32_t dx = present ? t.edgeDx[e] : 0, dy = present ? t.edgeDy[e] : 0;
+        const int64_t v = present ? t.edgeC[e] + int64_t(dx) * y0 - int64_t(dy) * x0 : 0;
+        const __m256i offset =
+            _mm256_sub_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(dx), laneY), _mm256_mullo_epi32(_mm256_set1_epi32(dy), laneX));
+        rowEdge[e] = _mm256_add_epi32(_mm256_set1_epi32(int32_t(v)), offset);
+        rowStep[e] = _mm256_set1_epi32(int32_t(uint32_t(dx) * 2u));
+        columnStep[e] = _mm256_set1_epi32(int32_t(uint32_t(dy) * 4u));
     }
     for (int32_t qy = y0; qy < t.bottom; qy += 2) {
         const __m256i y = _mm256_add_epi32(_mm256_set1_epi32(qy), laneY);
@@ -511,7 +512,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
         [[maybe_unused]] __m256 fy;
         if constexpr (D != FusedDepth::None) fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0));
         __m256i edge[3];
-        for (uint32_t e = 0; e < t.edgeCount; ++e) {
+        for (uint32_t e = 0; e < 3; ++e) {
             edge[e] = rowEdge[e];
             rowEdge[e] = _mm256_add_epi32(rowEdge[e], rowStep[e]);
         }
@@ -521,7 +522,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
             const __m256i inRect =
                 _mm256_and_si256(rows, _mm256_and_si256(_mm256_cmpgt_epi32(x, left), _mm256_cmpgt_epi32(right, x)));
             __m256i outside = _mm256_setzero_si256();
-            for (uint32_t e = 0; e < t.edgeCount; ++e) {
+            for (uint32_t e = 0; e < 3; ++e) {
                 outside = _mm256_or_si256(outside, edge[e]);
                 edge[e] = _mm256_sub_epi32(edge[e], columnStep[e]);
             }
