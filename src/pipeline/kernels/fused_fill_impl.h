@@ -267,8 +267,8 @@ D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats 
                                         bool bounded = false) {
     const Floats x = u * splat(float(t.width)), y = v * splat(float(t.height));
     if constexpr (F == FusedFilter::Point) {
-        texels(t, address<kClamp>(floorToInts(x), t.width, t.maskU), address<kClamp>(floorToInts(y), t.height, t.maskV),
-               c);
+        texels(t, address<kClamp>(floorToInts(x, bounded), t.width, t.maskU),
+               address<kClamp>(floorToInts(y, bounded), t.height, t.maskV), c);
     } else if constexpr (F == FusedFilter::LinearAlpha) {
         // Linear's arithmetic on the alpha channel; the colour channels'
         // four texels are equal, so their blend a + (a - a) t is a exactly.
@@ -286,7 +286,7 @@ D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats 
         return;
     } else {
         const Floats fx = x - splat(0.5f), fy = y - splat(0.5f);
-        const Ints ix = floorToInts(fx), iy = floorToInts(fy);
+        const Ints ix = floorToInts(fx, bounded), iy = floorToInts(fy, bounded);
         const Floats tx = saturate(fx - __builtin_convertvector(ix, Floats));
         const Floats ty = saturate(fy - __builtin_convertvector(iy, Floats));
         const Ints x0 = address<kClamp>(ix, t.width, t.maskU), x1 = address<kClamp>(ix + splatI(1), t.width, t.maskU);
@@ -329,12 +329,12 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
             if (used[p]) store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
         }
     }
-    // LinearAlpha, affine: whether u * width and v * height stay within
-    // +-1e8 over the piece and the last vector's overhang (the planes' terms
+    // Textured, affine: whether u * width and v * height stay within +-1e8
+    // over the piece and the last vector's overhang (the planes' terms
     // bounded in double, with room for the float roundings), so the floor
     // may skip its +-1e9 clamps.
     bool bounded = false;
-    if constexpr (F == FusedFilter::LinearAlpha && !kPerspective) {
+    if constexpr (kTextured && !kPerspective) {
         const double fx =
             std::max(std::fabs(double(t.left) - t.x0), std::fabs(double(t.right) + kLanes - t.x0)) + 1.0;
         const double fy = std::max(std::fabs(double(t.top) - t.y0), std::fabs(double(t.bottom) - t.y0)) + 1.0;
@@ -349,59 +349,78 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
     for (unsigned c = 0; c < 4; ++c) smooth[c] = splatI(t.smooth[c] ? -1 : 0);
     const Ints textureAlpha = splatI(target.texture.textureAlpha ? -1 : 0);
     const Ints diffuseAlpha = splatI(target.texture.diffuseAlpha ? -1 : 0);
+    // Copies: the pixel stores (uint32_t) may alias the integer fields of
+    // the references, which would be read again after every store.
+    const FusedTexture texture = target.texture;
+    uint8_t* const color = target.color;
+    uint8_t* const depthBits = target.depth;
+    const size_t pitch = target.pitch, depthPitch = target.depthPitch;
+    const int32_t spanLeft = t.left, spanRight = t.right, top = t.top, bottom = t.bottom;
 
     // Per edge, a(y) = c + dx * y and the row's bound floor(a(y) / |dy|),
     // stepped exactly from row to row (quotient and remainder), so only the
-    // first row divides.
-    int64_t quotient[3], remainder[3], quotientStep[3], remainderStep[3], divisor[3];
+    // first row divides. Edges with dy > 0 bound the span on the right
+    // (a - dy * x >= 0 up to x = q), dy < 0 on the left (a + |dy| x >= 0 from
+    // x = -q on), dy = 0 keep or drop the whole row by the sign of a.
+    struct RowBound {
+        int64_t quotient, remainder, quotientStep, remainderStep, divisor;
+        void step() {
+            quotient += quotientStep;
+            remainder += remainderStep;
+            if (remainder >= divisor) {
+                remainder -= divisor;
+                ++quotient;
+            }
+        }
+    };
+    RowBound rights[3], lefts[3];
+    int64_t level[3], levelStep[3];
+    unsigned rightCount = 0, leftCount = 0, levelCount = 0;
     for (uint32_t e = 0; e < t.edgeCount; ++e) {
-        const int64_t a = t.edgeC[e] + int64_t(t.edgeDx[e]) * t.top;
-        divisor[e] = t.edgeDy[e] > 0 ? t.edgeDy[e] : -int64_t(t.edgeDy[e]);
-        if (divisor[e] == 0) {
-            quotient[e] = a;  // the sign of a decides the whole row
-            quotientStep[e] = t.edgeDx[e];
+        const int64_t a = t.edgeC[e] + int64_t(t.edgeDx[e]) * top;
+        const int64_t divisor = t.edgeDy[e] > 0 ? t.edgeDy[e] : -int64_t(t.edgeDy[e]);
+        if (divisor == 0) {
+            level[levelCount] = a;
+            levelStep[levelCount++] = t.edgeDx[e];
             continue;
         }
-        quotient[e] = floorDivide(a, divisor[e]);
-        remainder[e] = a - quotient[e] * divisor[e];
-        quotientStep[e] = floorDivide(t.edgeDx[e], divisor[e]);
-        remainderStep[e] = t.edgeDx[e] - quotientStep[e] * divisor[e];
+        RowBound& b = t.edgeDy[e] > 0 ? rights[rightCount++] : lefts[leftCount++];
+        b.divisor = divisor;
+        b.quotient = floorDivide(a, divisor);
+        b.remainder = a - b.quotient * divisor;
+        b.quotientStep = floorDivide(t.edgeDx[e], divisor);
+        b.remainderStep = t.edgeDx[e] - b.quotientStep * divisor;
     }
-    for (int32_t y = t.top; y < t.bottom; ++y) {
-        int32_t left = t.left, right = t.right;
-        for (uint32_t e = 0; e < t.edgeCount; ++e) {
-            const int64_t q = quotient[e];
-            if (t.edgeDy[e] > 0) {
-                // a - dy * x >= 0 up to x = q
-                if (q + 1 < right) right = int32_t(q + 1 > left ? q + 1 : left);
-            } else if (t.edgeDy[e] < 0) {
-                // a + |dy| x >= 0 from x = -q on
-                if (-q > left) left = int32_t(-q < right ? -q : right);
-            } else if (q < 0) {
-                right = left;
-            }
-            quotient[e] += quotientStep[e];
-            if (divisor[e] != 0) {
-                remainder[e] += remainderStep[e];
-                if (remainder[e] >= divisor[e]) {
-                    remainder[e] -= divisor[e];
-                    ++quotient[e];
-                }
-            }
+    for (int32_t y = top; y < bottom; ++y) {
+        // The span is the intersection of the rectangle's columns and each
+        // edge's; empty when it is.
+        int64_t first = spanLeft, end = spanRight;
+        for (unsigned k = 0; k < rightCount; ++k) {
+            end = std::min(end, rights[k].quotient + 1);
+            rights[k].step();
         }
-        if (left >= right) continue;
+        for (unsigned k = 0; k < leftCount; ++k) {
+            first = std::max(first, -lefts[k].quotient);
+            lefts[k].step();
+        }
+        for (unsigned k = 0; k < levelCount; ++k) {
+            if (level[k] < 0) end = first;
+            level[k] += levelStep[k];
+        }
+        if (first >= end) continue;
+        const int32_t left = int32_t(first), right = int32_t(end);
 
         const float fy = static_cast<float>(y) - t.y0;
         Floats row[kPlaneCount];
         for (unsigned p = 0; p < kPlaneCount; ++p) row[p] = used[p] ? splat(planes[p]->dady * fy) : splat(0.0f);
-        uint32_t* out = reinterpret_cast<uint32_t*>(target.color + size_t(y) * target.pitch) + left;
+        uint32_t* out = reinterpret_cast<uint32_t*>(color + size_t(y) * pitch) + left;
         uint32_t* depthOut = nullptr;
         if constexpr (D != FusedDepth::None) {
-            depthOut = reinterpret_cast<uint32_t*>(target.depth + size_t(y) * target.depthPitch) + left;
+            depthOut = reinterpret_cast<uint32_t*>(depthBits + size_t(y) * depthPitch) + left;
         }
         for (int32_t x = left; x < right; x += int32_t(kLanes), out += kLanes) {
             const int32_t n = right - x < int32_t(kLanes) ? right - x : int32_t(kLanes);
-            const int32_t i = x - t.left;
+            const int32_t i = x - spanLeft;
             Ints pass = splatI(-1);
             if constexpr (D != FusedDepth::None) {
                 const Ints stored = loadPixels(depthOut, n);
@@ -434,7 +453,7 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
                     v = v * w;
                 }
                 Floats tex[4];
-                sampleTexture<F, kClamp>(target.texture, u, v, tex, bounded);
+                sampleTexture<F, kClamp>(texture, u, v, tex, bounded);
                 for (unsigned ch = 0; ch < 3; ++ch) c[ch] = tex[ch] * c[ch];
                 c[3] = select(textureAlpha, tex[3], splat(1.0f)) * select(diffuseAlpha, c[3], splat(1.0f));
             }
