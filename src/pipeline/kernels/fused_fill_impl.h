@@ -122,6 +122,45 @@ D3D8CPU_FUSED_INLINE void storePixels(uint32_t* p, Ints v, int32_t n) {
 #endif
 }
 
+#if defined(__AVX2__) && !defined(__AVX512F__)
+// Two rows of at most four pixels in one vector (the AVX2 build): lanes 0-3
+// from a, 4-7 from b.
+constexpr bool kRowPairs = true;
+D3D8CPU_FUSED_INLINE Floats halves(const float* a, const float* b) {
+    const __m256 v = _mm256_setr_m128(_mm_loadu_ps(a), _mm_loadu_ps(b));
+    Floats r;
+    std::memcpy(&r, &v, sizeof r);
+    return r;
+}
+D3D8CPU_FUSED_INLINE Floats halves(float a, float b) {
+    const __m256 v = _mm256_setr_m128(_mm_set1_ps(a), _mm_set1_ps(b));
+    Floats r;
+    std::memcpy(&r, &v, sizeof r);
+    return r;
+}
+D3D8CPU_FUSED_INLINE __m128i firstLanes(int32_t n) { return _mm_cmpgt_epi32(_mm_set1_epi32(n), _mm_setr_epi32(0, 1, 2, 3)); }
+D3D8CPU_FUSED_INLINE Ints loadHalves(const uint32_t* a, int32_t na, const uint32_t* b, int32_t nb) {
+    const __m256i v = _mm256_setr_m128i(_mm_maskload_epi32(reinterpret_cast<const int*>(a), firstLanes(na)),
+                                        _mm_maskload_epi32(reinterpret_cast<const int*>(b), firstLanes(nb)));
+    Ints r;
+    std::memcpy(&r, &v, sizeof r);
+    return r;
+}
+D3D8CPU_FUSED_INLINE void storeHalves(uint32_t* a, int32_t na, uint32_t* b, int32_t nb, Ints v) {
+    __m256i m;
+    std::memcpy(&m, &v, sizeof m);
+    _mm_maskstore_epi32(reinterpret_cast<int*>(a), firstLanes(na), _mm256_castsi256_si128(m));
+    _mm_maskstore_epi32(reinterpret_cast<int*>(b), firstLanes(nb), _mm256_extracti128_si256(m, 1));
+}
+#else
+// Elsewhere rows are not paired; these only keep the kernel compiling.
+constexpr bool kRowPairs = false;
+D3D8CPU_FUSED_INLINE Floats halves(const float* a, const float*) { return load(a); }
+D3D8CPU_FUSED_INLINE Floats halves(float a, float) { return splat(a); }
+D3D8CPU_FUSED_INLINE Ints loadHalves(const uint32_t* a, int32_t na, const uint32_t*, int32_t) { return loadPixels(a, na); }
+D3D8CPU_FUSED_INLINE void storeHalves(uint32_t* a, int32_t na, uint32_t*, int32_t, Ints v) { storePixels(a, v, na); }
+#endif
+
 // v / 255 of an 8-bit channel, the correctly rounded quotient (the format
 // layer's division), in float without a divide: s = v * 65793 / 2^24 is
 // exact (v * 65793 < 2^24) and short of v / 255 by (v / 255) / 2^24; s plus
@@ -391,6 +430,55 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
         b.quotientStep = floorDivide(t.edgeDx[e], divisor);
         b.remainderStep = t.edgeDx[e] - b.quotientStep * divisor;
     }
+    // The pixels of one vector from `value(p)`, plane p's values at its
+    // lanes, and `old`, the target's pixels there (blending).
+    auto colours = [&](auto value, Ints old) __attribute__((always_inline)) {
+        Floats c[4];
+        for (unsigned ch = 0; ch < 4; ++ch) c[ch] = value(ch);
+        Floats w = splat(1.0f);
+        if constexpr (kPerspective) {
+            w = splat(1.0f) / value(kRhwColumn);
+            for (unsigned ch = 0; ch < 4; ++ch) c[ch] = c[ch] * select(smooth[ch], w, splat(1.0f));
+        }
+        if constexpr (kTextured) {
+            // MODULATE(TEXTURE, DIFFUSE): the product of the two (in either
+            // order, the same float); alpha the product of the ones the
+            // alpha operation reads.
+            Floats u = value(kUColumn), v = value(kVColumn);
+            if constexpr (kPerspective) {
+                u = u * w;
+                v = v * w;
+            }
+            Floats tex[4];
+            sampleTexture<F, kClamp>(texture, u, v, tex, bounded);
+            for (unsigned ch = 0; ch < 3; ++ch) c[ch] = tex[ch] * c[ch];
+            c[3] = select(textureAlpha, tex[3], splat(1.0f)) * select(diffuseAlpha, c[3], splat(1.0f));
+        }
+        return shade<kAlpha, B>(c, old);
+    };
+    // Without a depth test (AVX2 build), two rows of at most half a vector
+    // each share one: their lanes hold the same values as in a vector of
+    // their own (column term plus row term, lane by lane), and the two rows'
+    // pixels are distinct. A narrow row waits for the next one.
+    constexpr bool kPairRows = kRowPairs && D == FusedDepth::None;
+    int32_t pendingY = 0, pendingLeft = 0, pendingRight = 0;
+    [[maybe_unused]] auto rowPair = [&](int32_t ya, int32_t la, int32_t ra, int32_t yb, int32_t lb, int32_t rb)
+                                           __attribute__((always_inline)) {
+        if constexpr (kPairRows) {
+            const float fa = static_cast<float>(ya) - t.y0, fb = static_cast<float>(yb) - t.y0;
+            const int32_t ia = la - spanLeft, ib = lb - spanLeft;
+            uint32_t* outA = reinterpret_cast<uint32_t*>(color + size_t(ya) * pitch) + la;
+            uint32_t* outB = reinterpret_cast<uint32_t*>(color + size_t(yb) * pitch) + lb;
+            Ints old = splatI(0);
+            if constexpr (B != FusedBlend::Off) old = loadHalves(outA, ra - la, outB, rb - lb);
+            const Ints pixel = colours(
+                [&](unsigned p) __attribute__((always_inline)) {
+                    return halves(column[p] + ia, column[p] + ib) + halves(planes[p]->dady * fa, planes[p]->dady * fb);
+                },
+                old);
+            storeHalves(outA, ra - la, outB, rb - lb, pixel);
+        }
+    };
     for (int32_t y = top; y < bottom; ++y) {
         // The span is the intersection of the rectangle's columns and each
         // edge's; empty when it is.
@@ -411,6 +499,19 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
         const int32_t left = int32_t(first), right = int32_t(end);
 
         const float fy = static_cast<float>(y) - t.y0;
+        if constexpr (kPairRows) {
+            if (right - left <= int32_t(kLanes / 2)) {
+                if (pendingRight > pendingLeft) {
+                    rowPair(pendingY, pendingLeft, pendingRight, y, left, right);
+                    pendingRight = pendingLeft;
+                } else {
+                    pendingY = y;
+                    pendingLeft = left;
+                    pendingRight = right;
+                }
+                continue;
+            }
+        }
         Floats row[kPlaneCount];
         for (unsigned p = 0; p < kPlaneCount; ++p) row[p] = used[p] ? splat(planes[p]->dady * fy) : splat(0.0f);
         uint32_t* out = reinterpret_cast<uint32_t*>(color + size_t(y) * pitch) + left;
@@ -436,33 +537,15 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 for (unsigned k = 0; k < kLanes; ++k) any = any || pass[k] != 0;
                 if (!any) continue;
             }
-            Floats c[4];
-            for (unsigned ch = 0; ch < 4; ++ch) c[ch] = load(column[ch] + i) + row[ch];
-            Floats w = splat(1.0f);
-            if constexpr (kPerspective) {
-                w = splat(1.0f) / (load(column[kRhwColumn] + i) + row[kRhwColumn]);
-                for (unsigned ch = 0; ch < 4; ++ch) c[ch] = c[ch] * select(smooth[ch], w, splat(1.0f));
-            }
-            if constexpr (kTextured) {
-                // MODULATE(TEXTURE, DIFFUSE): the product of the two (in
-                // either order, the same float); alpha the product of the
-                // ones the alpha operation reads.
-                Floats u = load(column[kUColumn] + i) + row[kUColumn], v = load(column[kVColumn] + i) + row[kVColumn];
-                if constexpr (kPerspective) {
-                    u = u * w;
-                    v = v * w;
-                }
-                Floats tex[4];
-                sampleTexture<F, kClamp>(texture, u, v, tex, bounded);
-                for (unsigned ch = 0; ch < 3; ++ch) c[ch] = tex[ch] * c[ch];
-                c[3] = select(textureAlpha, tex[3], splat(1.0f)) * select(diffuseAlpha, c[3], splat(1.0f));
-            }
             Ints old = splatI(0);
             if constexpr (B != FusedBlend::Off || D != FusedDepth::None) old = loadPixels(out, n);
-            Ints pixel = shade<kAlpha, B>(c, old);
+            Ints pixel = colours([&](unsigned p) __attribute__((always_inline)) { return load(column[p] + i) + row[p]; }, old);
             if constexpr (D != FusedDepth::None) pixel = (pass & pixel) | (~pass & old);
             storePixels(out, pixel, n);
         }
+    }
+    if constexpr (kPairRows) {
+        if (pendingRight > pendingLeft) rowPair(pendingY, pendingLeft, pendingRight, pendingY, pendingLeft, pendingLeft);
     }
 }
 
