@@ -360,7 +360,12 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
                                              &t.rhw,        &t.depth,      &t.uv[0],      &t.uv[1]};
     constexpr bool kTextured = F != FusedFilter::None;
     const bool used[kPlaneCount] = {true, true, true, true, kPerspective, D != FusedDepth::None, kTextured, kTextured};
-    for (int32_t i = 0; i < width; i += int32_t(kLanes)) {
+    // Paired rows (below) read four columns from a row's first, so up to
+    // width + 2: those are filled too (beyond the piece's right edge, never
+    // stored; the bound below covers them).
+    constexpr bool kPairRows = kRowPairs && D == FusedDepth::None;
+    const int32_t filled = kPairRows ? width + 3 : width;
+    for (int32_t i = 0; i < filled; i += int32_t(kLanes)) {
         Ints x = splatI(t.left + i);
         for (unsigned k = 0; k < kLanes; ++k) x[k] += int32_t(k);
         const Floats fx = __builtin_convertvector(x, Floats) - splat(t.x0);
@@ -460,7 +465,6 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
     // each share one: their lanes hold the same values as in a vector of
     // their own (column term plus row term, lane by lane), and the two rows'
     // pixels are distinct. A narrow row waits for the next one.
-    constexpr bool kPairRows = kRowPairs && D == FusedDepth::None;
     int32_t pendingY = 0, pendingLeft = 0, pendingRight = 0;
     [[maybe_unused]] auto rowPair = [&](int32_t ya, int32_t la, int32_t ra, int32_t yb, int32_t lb, int32_t rb)
                                            __attribute__((always_inline)) {
