@@ -30,6 +30,7 @@ void ClipStatusChange::applyTo(uint32_t& clipUnion, uint32_t& clipIntersection) 
 DrawQueue::DrawQueue(const RendererOptions& options)
     : m_renderer(options), m_deferred(!options.reference && options.threads > 1) {
     m_slots.resize(m_deferred ? kCapacity : 1);
+    if (m_deferred) m_ahead.resize(kCapacity);
     if (m_deferred) m_thread = std::thread([this] { renderLoop(); });
 }
 
@@ -64,6 +65,9 @@ void DrawQueue::commit() {
     }
     const uint64_t index = m_submitted.load(std::memory_order_relaxed);
     const DrawCall& draw = m_slots[index % kCapacity];
+    Ahead& ahead = m_ahead[index % kCapacity];
+    ahead.prepared = DrawFrontEnd::suits(draw) && index - m_rendered.load(std::memory_order_relaxed) >= kPrepareBehind;
+    if (ahead.prepared) m_frontEnd.prepare(draw, ahead.draw);
     const bool big = draw.input.primitiveCount >= kBigDrawPrimitives;
     m_bytes.fetch_add(draw.input.copiedBytes);
     if (big) m_urgent.store(true);
@@ -158,7 +162,8 @@ void DrawQueue::renderLoop() {
         }
         DrawCall& draw = m_slots[index % kCapacity];
         const size_t bytes = draw.input.copiedBytes;
-        m_clip.add(m_renderer.draw(draw));
+        const Ahead& ahead = m_ahead[index % kCapacity];
+        m_clip.add(ahead.prepared ? m_renderer.draw(draw, ahead.draw) : m_renderer.draw(draw));
         release(draw);
         m_bytes.fetch_sub(bytes);
         m_rendered.store(index + 1);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pipeline/draw_call.h"
+#include "pipeline/draw_front_end.h"
 #include "pipeline/renderer.h"
 
 namespace d3d8cpu::pipeline {
@@ -43,6 +44,12 @@ public:
     // and a full queue lets the API thread go on once it is half empty.
     static constexpr uint64_t kWakeBatch = 32;
     static constexpr uint32_t kBigDrawPrimitives = 64;
+    // The API thread runs a small draw's front end itself (DrawFrontEnd) when
+    // at least this many draws wait before it: the render thread is behind,
+    // and the two threads then share the work of a run of small draws. Either
+    // thread's front end gives the same bits, so the picture does not depend
+    // on which ran it.
+    static constexpr uint64_t kPrepareBehind = 2 * kWakeBatch;
 
     explicit DrawQueue(const RendererOptions& options);
     ~DrawQueue();  // renders what is queued, then stops the render thread
@@ -87,6 +94,13 @@ private:
     // until m_rendered passes i. The counters are the hand-over (no lock per
     // draw); the mutex and condition variables only put a side to sleep.
     std::vector<DrawCall> m_slots;  // kCapacity slots (one when immediate)
+    // Beside each slot: its front end, when the API thread ran it.
+    struct Ahead {
+        bool prepared = false;
+        PreparedDraw draw;
+    };
+    std::vector<Ahead> m_ahead;  // kCapacity entries when deferred
+    DrawFrontEnd m_frontEnd;     // the API thread's
     std::atomic<uint64_t> m_submitted{0};
     std::atomic<uint64_t> m_rendered{0};
     std::atomic<size_t> m_bytes{0};        // copied bytes the queued draws hold
