@@ -5,7 +5,10 @@
 //                   [--frames N] [--min-time S] [--out DIR] [--threads N]
 // --threads N sets the device option D3D8CPU_THREADS before CreateDevice.
 // Fields beyond the frame time: "api_us_per_draw" and "api_cpu_us_per_draw",
-// the wall and CPU time of the API thread in the scene's draw calls per draw.
+// the wall and CPU time of the API thread in the scene's draw calls per draw;
+// "cpu_ms", the CPU time of all the process's threads in the median frame
+// (beside api_cpu_us_per_draw it shows how the threads share the work, which
+// a busy machine's wall clock does not).
 #include <d3d8.h>
 
 #include <algorithm>
@@ -86,12 +89,14 @@ bool createDevice(const Options& o, Device& d) {
                                          D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp, &d.device));
 }
 
-// CPU time of the calling thread, ms.
-double threadCpuMs() {
+// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID) or of the whole
+// process (CLOCK_PROCESS_CPUTIME_ID), ms.
+double cpuMs(clockid_t clock) {
     timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    clock_gettime(clock, &t);
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
+double threadCpuMs() { return cpuMs(CLOCK_THREAD_CPUTIME_ID); }
 
 // One frame; `drawMs` / `drawCpuMs` receive the wall and CPU time the API
 // thread spent in the scene's draw calls (and the state calls between them).
@@ -174,20 +179,22 @@ void runScene(const Options& o, const std::string& name) {
         std::printf("\"skipped\":\"%s\"}\n", why.c_str());
         return;
     }
-    std::vector<double> times, drawTimes, drawCpuTimes;
+    std::vector<double> times, drawTimes, drawCpuTimes, cpuTimes;
     const auto start = std::chrono::steady_clock::now();
     while (int(times.size()) < o.frames ||
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < o.minTime) {
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpuMs(CLOCK_PROCESS_CPUTIME_ID);
         double drawMs = 0, drawCpuMs = 0;
         frame(d.device, *scene, &drawMs, &drawCpuMs);
         times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        cpuTimes.push_back(cpuMs(CLOCK_PROCESS_CPUTIME_ID) - c0);
         drawTimes.push_back(drawMs);
         drawCpuTimes.push_back(drawCpuMs);
     }
     const size_t n = times.size();
     const double median = medianOf(times);
-    std::printf("\"frames\":%zu,\"median_ms\":%.3f,", n, median);
+    std::printf("\"frames\":%zu,\"median_ms\":%.3f,\"cpu_ms\":%.3f,", n, median, medianOf(cpuTimes));
     if (scene->pixels() > 0) {
         std::printf("\"mpix_per_s\":%.1f,", scene->pixels() / (median * 1e3));
     } else {
