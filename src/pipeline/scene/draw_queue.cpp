@@ -64,10 +64,16 @@ void DrawQueue::commit() {
         return;
     }
     const uint64_t index = m_submitted.load(std::memory_order_relaxed);
-    const DrawCall& draw = m_slots[index % kCapacity];
+    DrawCall& draw = m_slots[index % kCapacity];
     Ahead& ahead = m_ahead[index % kCapacity];
     ahead.prepared = DrawFrontEnd::suits(draw) && index - m_rendered.load(std::memory_order_relaxed) >= kPrepareBehind;
-    if (ahead.prepared) m_frontEnd.prepare(draw, ahead.draw);
+    if (ahead.prepared) {
+        m_frontEnd.prepare(draw, ahead.draw);
+        // The tiles do not read the vertices and indices: their buffers (a UP
+        // draw's copy) go back to the API thread's reuse now, and their
+        // reference counts stay on this core.
+        releaseInput(draw);
+    }
     const bool big = draw.input.primitiveCount >= kBigDrawPrimitives;
     m_bytes.fetch_add(draw.input.copiedBytes);
     if (big) m_urgent.store(true);
@@ -81,11 +87,15 @@ void DrawQueue::commit() {
 // it freezes a different one into the slot, or at the next finish(), so that
 // their reference counts do not move between the two threads' cores per draw.
 void DrawQueue::release(DrawCall& draw) {
+    releaseInput(draw);
+    for (TextureStage& stage : draw.pixel.stages)
+        if (stage.palette) stage.palette.reset();
+}
+
+void DrawQueue::releaseInput(DrawCall& draw) {
     for (StreamInput& stream : draw.input.streams)
         if (stream.keepAlive) stream.keepAlive.reset();
     if (draw.input.indices.keepAlive) draw.input.indices.keepAlive.reset();
-    for (TextureStage& stage : draw.pixel.stages)
-        if (stage.palette) stage.palette.reset();
 }
 
 // The textures and targets of the slots rendered since the last time, on the

@@ -81,6 +81,7 @@ public:
 private:
     void renderLoop();
     void release(DrawCall& draw);
+    static void releaseInput(DrawCall& draw);  // the streams' and indices' buffers
     void releaseShared();
     void wakeRenderThread();
     bool roomFor(uint64_t pending, size_t bytes) const;
