@@ -74,6 +74,9 @@ void DrawQueue::commit() {
         // reference counts stay on this core.
         releaseInput(draw);
     }
+    // Found on this thread, which froze the stages: the render thread then
+    // does not walk the eight stages' cache lines after every draw to find none.
+    ahead.palettes = holdsPalettes(draw);
     const bool big = draw.input.primitiveCount >= kBigDrawPrimitives;
     m_bytes.fetch_add(draw.input.copiedBytes);
     if (big) m_urgent.store(true);
@@ -88,8 +91,18 @@ void DrawQueue::commit() {
 // their reference counts do not move between the two threads' cores per draw.
 void DrawQueue::release(DrawCall& draw) {
     releaseInput(draw);
+    releasePalettes(draw);
+}
+
+void DrawQueue::releasePalettes(DrawCall& draw) {
     for (TextureStage& stage : draw.pixel.stages)
         if (stage.palette) stage.palette.reset();
+}
+
+bool DrawQueue::holdsPalettes(const DrawCall& draw) {
+    for (const TextureStage& stage : draw.pixel.stages)
+        if (stage.palette) return true;
+    return false;
 }
 
 void DrawQueue::releaseInput(DrawCall& draw) {
@@ -174,7 +187,8 @@ void DrawQueue::renderLoop() {
         const size_t bytes = draw.input.copiedBytes;
         const Ahead& ahead = m_ahead[index % kCapacity];
         m_clip.add(ahead.prepared ? m_renderer.draw(draw, ahead.draw) : m_renderer.draw(draw));
-        release(draw);
+        if (!ahead.prepared) releaseInput(draw);  // a prepared draw's went on the API thread
+        if (ahead.palettes) releasePalettes(draw);
         m_bytes.fetch_sub(bytes);
         m_rendered.store(index + 1);
         if (m_apiWaiting.load() && roomFor(m_waitPending.load(), m_waitBytes.load())) {

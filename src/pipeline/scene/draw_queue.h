@@ -82,6 +82,8 @@ private:
     void renderLoop();
     void release(DrawCall& draw);
     static void releaseInput(DrawCall& draw);  // the streams' and indices' buffers
+    static void releasePalettes(DrawCall& draw);
+    static bool holdsPalettes(const DrawCall& draw);
     void releaseShared();
     void wakeRenderThread();
     bool roomFor(uint64_t pending, size_t bytes) const;
@@ -98,6 +100,7 @@ private:
     // Beside each slot: its front end, when the API thread ran it.
     struct Ahead {
         bool prepared = false;
+        bool palettes = false;  // a stage holds a palette copy (release it after rendering)
         PreparedDraw draw;
     };
     std::vector<Ahead> m_ahead;  // kCapacity entries when deferred
