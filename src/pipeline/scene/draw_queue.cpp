@@ -30,7 +30,11 @@ void ClipStatusChange::applyTo(uint32_t& clipUnion, uint32_t& clipIntersection) 
 DrawQueue::DrawQueue(const RendererOptions& options)
     : m_renderer(options), m_deferred(!options.reference && options.threads > 1) {
     m_slots.resize(m_deferred ? kCapacity : 1);
-    if (m_deferred) m_ahead.resize(kCapacity);
+    if (m_deferred) {
+        m_ahead.resize(kCapacity);
+        m_prepared.resize(kPreparedEntries);
+        m_preparedFor.resize(kPreparedEntries, 0);
+    }
     if (m_deferred) m_thread = std::thread([this] { renderLoop(); });
 }
 
@@ -66,9 +70,18 @@ void DrawQueue::commit() {
     const uint64_t index = m_submitted.load(std::memory_order_relaxed);
     DrawCall& draw = m_slots[index % kCapacity];
     Ahead& ahead = m_ahead[index % kCapacity];
-    ahead.prepared = DrawFrontEnd::suits(draw) && index - m_rendered.load(std::memory_order_relaxed) >= kPrepareBehind;
+    ahead.prepared = nullptr;
+    if (DrawFrontEnd::suits(draw)) {
+        const uint64_t rendered = m_rendered.load();
+        const size_t entry = m_nextPrepared % kPreparedEntries;
+        if (index - rendered >= kPrepareBehind && m_preparedFor[entry] <= rendered) {
+            m_frontEnd.prepare(draw, m_prepared[entry]);
+            m_preparedFor[entry] = index + 1;
+            ++m_nextPrepared;
+            ahead.prepared = &m_prepared[entry];
+        }
+    }
     if (ahead.prepared) {
-        m_frontEnd.prepare(draw, ahead.draw);
         // The tiles do not read the vertices and indices: their buffers (a UP
         // draw's copy) go back to the API thread's reuse now, and their
         // reference counts stay on this core.
@@ -186,7 +199,7 @@ void DrawQueue::renderLoop() {
         DrawCall& draw = m_slots[index % kCapacity];
         const size_t bytes = draw.input.copiedBytes;
         const Ahead& ahead = m_ahead[index % kCapacity];
-        m_clip.add(ahead.prepared ? m_renderer.draw(draw, ahead.draw) : m_renderer.draw(draw));
+        m_clip.add(ahead.prepared ? m_renderer.draw(draw, *ahead.prepared) : m_renderer.draw(draw));
         if (!ahead.prepared) releaseInput(draw);  // a prepared draw's went on the API thread
         if (ahead.palettes) releasePalettes(draw);
         m_bytes.fetch_sub(bytes);

@@ -99,12 +99,18 @@ private:
     std::vector<DrawCall> m_slots;  // kCapacity slots (one when immediate)
     // Beside each slot: its front end, when the API thread ran it.
     struct Ahead {
-        bool prepared = false;
+        const PreparedDraw* prepared = nullptr;  // its front end, when the API thread ran it
         bool palettes = false;  // a stage holds a palette copy (release it after rendering)
-        PreparedDraw draw;
     };
     std::vector<Ahead> m_ahead;  // kCapacity entries when deferred
-    DrawFrontEnd m_frontEnd;     // the API thread's
+    // Prepared front ends, taken in turn (fewer than the slots, so that their
+    // memory stays in the caches): entry e is free once draw m_preparedFor[e]
+    // - 1 is rendered; when the next is not, the draw is not prepared.
+    static constexpr size_t kPreparedEntries = 128;
+    std::vector<PreparedDraw> m_prepared;
+    std::vector<uint64_t> m_preparedFor;  // API thread: 1 + the draw index using each entry (0: none)
+    uint64_t m_nextPrepared = 0;          // API thread
+    DrawFrontEnd m_frontEnd;              // the API thread's
     std::atomic<uint64_t> m_submitted{0};
     std::atomic<uint64_t> m_rendered{0};
     std::atomic<size_t> m_bytes{0};        // copied bytes the queued draws hold
