@@ -10,6 +10,8 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "pipeline/kernels/fused_fill_kernel.h"
@@ -35,7 +37,7 @@ constexpr unsigned kLanes = 8;
 
 typedef float Floats __attribute__((vector_size(4 * kLanes)));
 typedef int32_t Ints __attribute__((vector_size(4 * kLanes)));
-typedef double Doubles __attribute__((vector_size(8 * kLanes)));
+typedef double Doubles __attribute__((vector_size(8 * kLanes)));  // depth quantisation
 
 constexpr int32_t kColumns = kFusedMaxColumns + int32_t(kLanes);  // room for the last vector's overhang
 
@@ -78,25 +80,58 @@ D3D8CPU_FUSED_INLINE int64_t floorDivide(int64_t a, int64_t b) {
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
+// The first n pixels at p (the rest of the lanes 0), and back. A span's
+// last vector takes masked loads and stores where the ISA has them (a
+// variable-length copy through the stack stalled on store forwarding);
+// masked-out lanes are neither read nor written.
 D3D8CPU_FUSED_INLINE Ints loadPixels(const uint32_t* p, int32_t n) {
     Ints v = splatI(0);
-    if (n == int32_t(kLanes)) std::memcpy(&v, p, sizeof v);
-    else std::memcpy(&v, p, size_t(n) * 4);
+    if (n == int32_t(kLanes)) {
+        std::memcpy(&v, p, sizeof v);
+        return v;
+    }
+#if defined(__AVX512F__)
+    const __m512i m = _mm512_maskz_loadu_epi32(__mmask16((1u << n) - 1), p);
+    std::memcpy(&v, &m, sizeof v);
+#elif defined(__AVX2__)
+    const __m256i mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    const __m256i m = _mm256_maskload_epi32(reinterpret_cast<const int*>(p), mask);
+    std::memcpy(&v, &m, sizeof v);
+#else
+    std::memcpy(&v, p, size_t(n) * 4);
+#endif
     return v;
 }
 
 D3D8CPU_FUSED_INLINE void storePixels(uint32_t* p, Ints v, int32_t n) {
-    if (n == int32_t(kLanes)) std::memcpy(p, &v, sizeof v);
-    else std::memcpy(p, &v, size_t(n) * 4);
+    if (n == int32_t(kLanes)) {
+        std::memcpy(p, &v, sizeof v);
+        return;
+    }
+#if defined(__AVX512F__)
+    __m512i m;
+    std::memcpy(&m, &v, sizeof m);
+    _mm512_mask_storeu_epi32(p, __mmask16((1u << n) - 1), m);
+#elif defined(__AVX2__)
+    __m256i m;
+    std::memcpy(&m, &v, sizeof m);
+    const __m256i mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    _mm256_maskstore_epi32(reinterpret_cast<int*>(p), mask, m);
+#else
+    std::memcpy(p, &v, size_t(n) * 4);
+#endif
 }
 
-// v / 255 of an 8-bit channel, as the format layer's division gives it: the
-// product in double is within 2^-52 of v / 255, which is never that close to
-// the midpoint between two floats (v / 255 has denominator 255), so rounding
-// it to float gives the correctly rounded quotient -- without a divide.
+// v / 255 of an 8-bit channel, the correctly rounded quotient (the format
+// layer's division), in float without a divide: s = v * 65793 / 2^24 is
+// exact (v * 65793 < 2^24) and short of v / 255 by (v / 255) / 2^24; s plus
+// s / 2^24 (exact too) is within 2^-47 of v / 255 relative, while v / 255
+// (denominator 255) lies at least 2^-33 of its value from any midpoint
+// between floats, so the one rounding of the sum gives the quotient's float
+// (checked for all 256 values by kernels_fused_fill_test).
 D3D8CPU_FUSED_INLINE Floats decode(Ints pixels, int shift) {
-    const Doubles v = __builtin_convertvector((pixels >> shift) & splatI(0xFF), Doubles);
-    return __builtin_convertvector(v * splatD(1.0 / 255.0), Floats);
+    const Floats s = __builtin_convertvector((pixels >> shift) & splatI(0xFF), Floats) * splat(65793.0f / 16777216.0f);
+    return s + s * splat(1.0f / 16777216.0f);
 }
 
 // saturate() of output_ops.h as MAXPS then MINPS: MAXPS(f, 0) returns 0 for
@@ -161,9 +196,13 @@ D3D8CPU_FUSED_INLINE Ints shade(const Floats (&c)[4], Ints old) {
 // lane for lane: floor with the +-1e9 clamp (MAXPS, MINPS order, NaN reads
 // the low clamp), weights clamped to [0, 1], raw 0..255 texels blended as
 // a + (b - a) t, one scale by 1/255 at the end.
-D3D8CPU_FUSED_INLINE Ints floorToInts(Floats x) {
-    x = select(x > splat(-1.0e9f), x, splat(-1.0e9f));
-    x = select(x < splat(1.0e9f), x, splat(1.0e9f));
+D3D8CPU_FUSED_INLINE Ints floorToInts(Floats x, bool bounded = false) {
+    // bounded: every lane is known finite and within +-1e8, where the
+    // clamps change nothing.
+    if (!bounded) {
+        x = select(x > splat(-1.0e9f), x, splat(-1.0e9f));
+        x = select(x < splat(1.0e9f), x, splat(1.0e9f));
+    }
     const Ints i = __builtin_convertvector(x, Ints);
     return i + (Ints)(__builtin_convertvector(i, Floats) > x);
 }
@@ -180,33 +219,37 @@ D3D8CPU_FUSED_INLINE Ints address(Ints index, int32_t size, int32_t mask) {
     }
 }
 
-D3D8CPU_FUSED_INLINE Ints gatherTexels(const FusedTexture& t, Ints x, Ints y) {
-    const Ints offset = y * splatI(int32_t(t.pitch)) + (x << 2);
+// The 32-bit words at base + offset (bytes) per lane.
+D3D8CPU_FUSED_INLINE Ints gather32(const uint8_t* base, Ints offset) {
 #if defined(__AVX512F__)
     __m512i o;
     std::memcpy(&o, &offset, sizeof o);
     // The masked form with every lane selected: the plain one starts from an
     // undefined vector, which GCC 12 warns about.
-    const __m512i g = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, o, t.bits, 1);
+    const __m512i g = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, o, base, 1);
     Ints r;
     std::memcpy(&r, &g, sizeof r);
     return r;
 #elif defined(__AVX2__)
     __m256i o;
     std::memcpy(&o, &offset, sizeof o);
-    const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(t.bits), o, 1);
+    const __m256i g = _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), o, 1);
     Ints r;
     std::memcpy(&r, &g, sizeof r);
     return r;
 #else
     Ints r;
     for (unsigned k = 0; k < kLanes; ++k) {
-        int32_t texel;
-        std::memcpy(&texel, t.bits + offset[k], 4);
-        r[k] = texel;
+        int32_t word;
+        std::memcpy(&word, base + offset[k], 4);
+        r[k] = word;
     }
     return r;
 #endif
+}
+
+D3D8CPU_FUSED_INLINE Ints gatherTexels(const FusedTexture& t, Ints x, Ints y) {
+    return gather32(t.bits, y * splatI(int32_t(t.pitch)) + (x << 2));
 }
 
 D3D8CPU_FUSED_INLINE void texels(const FusedTexture& t, Ints x, Ints y, Floats (&c)[4]) {
@@ -220,11 +263,27 @@ D3D8CPU_FUSED_INLINE void texels(const FusedTexture& t, Ints x, Ints y, Floats (
 D3D8CPU_FUSED_INLINE Floats lerp(Floats a, Floats b, Floats t) { return a + (b - a) * t; }
 
 template <FusedFilter F, bool kClamp>
-D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats v, Floats (&c)[4]) {
+D3D8CPU_FUSED_INLINE void sampleTexture(const FusedTexture& t, Floats u, Floats v, Floats (&c)[4],
+                                        bool bounded = false) {
     const Floats x = u * splat(float(t.width)), y = v * splat(float(t.height));
     if constexpr (F == FusedFilter::Point) {
         texels(t, address<kClamp>(floorToInts(x), t.width, t.maskU), address<kClamp>(floorToInts(y), t.height, t.maskV),
                c);
+    } else if constexpr (F == FusedFilter::LinearAlpha) {
+        // Linear's arithmetic on the alpha channel; the colour channels'
+        // four texels are equal, so their blend a + (a - a) t is a exactly.
+        const Floats fx = x - splat(0.5f), fy = y - splat(0.5f);
+        const Ints ix = floorToInts(fx, bounded), iy = floorToInts(fy, bounded);
+        const Floats tx = saturate(fx - __builtin_convertvector(ix, Floats));
+        const Floats ty = saturate(fy - __builtin_convertvector(iy, Floats));
+        // Clamped tables start at -1 and end at the size (FusedTexture::alphaQuads).
+        const Ints qx = kClamp ? address<true>(ix + splatI(1), t.width + 1, 0) : ix & splatI(t.maskU);
+        const Ints qy = kClamp ? address<true>(iy + splatI(1), t.height + 1, 0) : iy & splatI(t.maskV);
+        const Ints q = gather32(reinterpret_cast<const uint8_t*>(t.alphaQuads), ((qy << t.alphaShift) | qx) << 2);
+        auto alpha = [&](int shift) { return __builtin_convertvector((q >> shift) & splatI(0xFF), Floats); };
+        for (unsigned k = 0; k < 3; ++k) c[k] = splat(t.colour[k]);
+        c[3] = lerp(lerp(alpha(0), alpha(8), tx), lerp(alpha(16), alpha(24), tx), ty) * splat(1.0f / 255.0f);
+        return;
     } else {
         const Floats fx = x - splat(0.5f), fy = y - splat(0.5f);
         const Ints ix = floorToInts(fx), iy = floorToInts(fy);
@@ -269,6 +328,22 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
         for (unsigned p = 0; p < kPlaneCount; ++p) {
             if (used[p]) store(column[p] + i, splat(planes[p]->a) + splat(planes[p]->dadx) * fx);
         }
+    }
+    // LinearAlpha, affine: whether u * width and v * height stay within
+    // +-1e8 over the piece and the last vector's overhang (the planes' terms
+    // bounded in double, with room for the float roundings), so the floor
+    // may skip its +-1e9 clamps.
+    bool bounded = false;
+    if constexpr (F == FusedFilter::LinearAlpha && !kPerspective) {
+        const double fx =
+            std::max(std::fabs(double(t.left) - t.x0), std::fabs(double(t.right) + kLanes - t.x0)) + 1.0;
+        const double fy = std::max(std::fabs(double(t.top) - t.y0), std::fabs(double(t.bottom) - t.y0)) + 1.0;
+        auto within = [&](const FusedPlane& p, int32_t size) {
+            const double b = (std::fabs(double(p.a)) + std::fabs(double(p.dadx)) * fx + std::fabs(double(p.dady)) * fy) *
+                             double(size);
+            return b < 1.0e8;  // false for NaN
+        };
+        bounded = within(t.uv[0], target.texture.width) && within(t.uv[1], target.texture.height);
     }
     Ints smooth[4];
     for (unsigned c = 0; c < 4; ++c) smooth[c] = splatI(t.smooth[c] ? -1 : 0);
@@ -359,7 +434,7 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
                     v = v * w;
                 }
                 Floats tex[4];
-                sampleTexture<F, kClamp>(target.texture, u, v, tex);
+                sampleTexture<F, kClamp>(target.texture, u, v, tex, bounded);
                 for (unsigned ch = 0; ch < 3; ++ch) c[ch] = tex[ch] * c[ch];
                 c[3] = select(textureAlpha, tex[3], splat(1.0f)) * select(diffuseAlpha, c[3], splat(1.0f));
             }
@@ -388,6 +463,10 @@ FusedKernelPair byTexture([[maybe_unused]] const FusedKey& key) {
     if (key.filter == FusedFilter::Point) {
         return key.clamp ? pairFor<kAlpha, B, N, FusedFilter::Point, true>()
                          : pairFor<kAlpha, B, N, FusedFilter::Point, false>();
+    }
+    if (key.filter == FusedFilter::LinearAlpha) {
+        return key.clamp ? pairFor<kAlpha, B, N, FusedFilter::LinearAlpha, true>()
+                         : pairFor<kAlpha, B, N, FusedFilter::LinearAlpha, false>();
     }
     return key.clamp ? pairFor<kAlpha, B, N, FusedFilter::Linear, true>()
                      : pairFor<kAlpha, B, N, FusedFilter::Linear, false>();
