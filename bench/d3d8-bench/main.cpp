@@ -8,7 +8,11 @@
 // the wall and CPU time of the API thread in the scene's draw calls per draw;
 // "cpu_ms", the CPU time of all the process's threads in the median frame
 // (beside api_cpu_us_per_draw it shows how the threads share the work, which
-// a busy machine's wall clock does not).
+// a busy machine's wall clock does not); "wait_ms", the time the process's
+// threads waited in the kernel's run queue in the median frame (another
+// program had the cores: the frame time then measures the machine's load);
+// "busiest_ms", the median frame's largest CPU time of one thread (with two
+// threads on two free cores the frame cannot be shorter).
 #include <d3d8.h>
 
 #include <algorithm>
@@ -98,6 +102,39 @@ double cpuMs(clockid_t clock) {
 }
 double threadCpuMs() { return cpuMs(CLOCK_THREAD_CPUTIME_ID); }
 
+// What the kernel counts for each of the process's threads
+// (/proc/self/task/*/schedstat): time on a core and time waiting runnable
+// for one, ns, by thread id; empty where the kernel has no schedstat.
+struct ThreadTimes {
+    std::vector<std::pair<long, std::pair<double, double>>> byThread;  // tid -> (run, wait)
+};
+ThreadTimes threadTimes() {
+    ThreadTimes t;
+    std::error_code error;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", error)) {
+        if (std::FILE* f = std::fopen((task.path() / "schedstat").c_str(), "r")) {
+            unsigned long long run = 0, wait = 0;
+            if (std::fscanf(f, "%llu %llu", &run, &wait) == 2)
+                t.byThread.push_back({std::atol(task.path().filename().c_str()), {double(run), double(wait)}});
+            std::fclose(f);
+        }
+    }
+    return t;
+}
+// From two snapshots: the run-queue wait of all threads and the largest CPU
+// time of one thread between them, ms.
+void threadDeltas(const ThreadTimes& before, const ThreadTimes& after, double* waitMs, double* busiestMs) {
+    *waitMs = 0;
+    *busiestMs = 0;
+    for (const auto& [tid, times] : after.byThread) {
+        std::pair<double, double> start{0, 0};
+        for (const auto& [tid0, times0] : before.byThread)
+            if (tid0 == tid) start = times0;
+        *waitMs += (times.second - start.second) * 1e-6;
+        *busiestMs = std::max(*busiestMs, (times.first - start.first) * 1e-6);
+    }
+}
+
 // One frame; `drawMs` / `drawCpuMs` receive the wall and CPU time the API
 // thread spent in the scene's draw calls (and the state calls between them).
 bool frame(IDirect3DDevice8* device, d3d8bench::Scene& scene, double* drawMs = nullptr, double* drawCpuMs = nullptr) {
@@ -179,10 +216,11 @@ void runScene(const Options& o, const std::string& name) {
         std::printf("\"skipped\":\"%s\"}\n", why.c_str());
         return;
     }
-    std::vector<double> times, drawTimes, drawCpuTimes, cpuTimes;
+    std::vector<double> times, drawTimes, drawCpuTimes, cpuTimes, waitTimes, busiestTimes;
     const auto start = std::chrono::steady_clock::now();
     while (int(times.size()) < o.frames ||
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < o.minTime) {
+        const ThreadTimes before = threadTimes();
         const auto t0 = std::chrono::steady_clock::now();
         const double c0 = cpuMs(CLOCK_PROCESS_CPUTIME_ID);
         double drawMs = 0, drawCpuMs = 0;
@@ -191,10 +229,15 @@ void runScene(const Options& o, const std::string& name) {
         cpuTimes.push_back(cpuMs(CLOCK_PROCESS_CPUTIME_ID) - c0);
         drawTimes.push_back(drawMs);
         drawCpuTimes.push_back(drawCpuMs);
+        double waitMs = 0, busiestMs = 0;
+        threadDeltas(before, threadTimes(), &waitMs, &busiestMs);
+        waitTimes.push_back(waitMs);
+        busiestTimes.push_back(busiestMs);
     }
     const size_t n = times.size();
     const double median = medianOf(times);
-    std::printf("\"frames\":%zu,\"median_ms\":%.3f,\"cpu_ms\":%.3f,", n, median, medianOf(cpuTimes));
+    std::printf("\"frames\":%zu,\"median_ms\":%.3f,\"cpu_ms\":%.3f,\"wait_ms\":%.3f,\"busiest_ms\":%.3f,", n, median,
+                medianOf(cpuTimes), medianOf(waitTimes), medianOf(busiestTimes));
     if (scene->pixels() > 0) {
         std::printf("\"mpix_per_s\":%.1f,", scene->pixels() / (median * 1e3));
     } else {
