@@ -275,7 +275,9 @@ private:
     // Draw freezing: each fills its part of the frozen draw (device_freeze_*.cpp).
     // Geometry: streams (UP data copied), indices, vertex layout, vertex
     // processing and primitive state.
-    void freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw) const;
+    // slotCopy: the queue slot's buffer for a UP draw's small copies
+    // (DrawQueue::acquiredCopy), or null (the ring below).
+    void freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy) const;
     void freezeGeometryState(FrozenGeometry& geometry) const;
     // The last frozen state groups (frozen_state.h), made on first use; and
     // what a Set* call calls with the groups (FrozenGroup bits) it may change,

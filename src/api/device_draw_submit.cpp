@@ -19,16 +19,19 @@ HRESULT Device::submitDraw(const DrawRequest& request) {
     // Frozen in place, into the queue's next slot.
     pipeline::DrawCall& draw = m_renderer->acquire();
     if (!freezeOutput(draw)) return D3D_OK;  // nothing the draw could change
-    freezeGeometry(request, draw);
+    freezeGeometry(request, draw, m_renderer->acquiredCopy());
     freezePixel(draw);
     const pipeline::PixelRect r = draw.raster.scissor;
     const bool depthStencil = bool(draw.output.depthStencil);
     m_renderer->commit();
     // Texture levels rendered into tell their texture (caches, dirty state);
-    // what a queued draw will write counts as changed from now on.
+    // what a queued draw will write counts as changed from now on. A plain
+    // surface has nothing to tell but its memory's version, which the
+    // renderer changes when it renders (Renderer::renderTiles): changing it
+    // here too took its cache line from the render thread's core every draw.
     const TexelBox box{uint32_t(r.left), uint32_t(r.top), 0, uint32_t(r.right), uint32_t(r.bottom), 1};
-    m_renderTarget->contentsChanged(box);
-    if (depthStencil) m_depthStencil->contentsChanged(box);
+    if (m_renderTarget->texture()) m_renderTarget->contentsChanged(box);
+    if (depthStencil && m_depthStencil->texture()) m_depthStencil->contentsChanged(box);
     return D3D_OK;
 }
 

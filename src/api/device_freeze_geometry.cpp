@@ -12,6 +12,7 @@
 #include "api/frozen_state.h"
 #include "api/vertex_input_layout.h"
 #include "pipeline/draw_call.h"
+#include "pipeline/scene/draw_queue.h"
 
 namespace d3d8cpu::api {
 
@@ -113,19 +114,63 @@ const uint8_t* copyUserBytes(const uint8_t* data, size_t bytes, std::shared_ptr<
     return buffer->data();
 }
 
-// A copy of `count` vertices of user memory (the application's array is only
-// valid during the call); the last vertex is copied only as far as its
-// elements reach, so that nothing past the array is read.
-StreamInput copyUserVertices(const uint8_t* data, UINT stride, UINT count, size_t extent,
-                             std::shared_ptr<std::vector<uint8_t>>& buffer) {
-    StreamInput s;
-    if (count == 0 || extent == 0) return s;
-    const size_t bytes = size_t(count - 1) * stride + extent;
-    s.data = copyUserBytes(data, bytes, buffer);
-    s.size = bytes;
-    s.stride = stride;
-    s.keepAlive = buffer;
-    return s;
+// The indices that `count` primitives of `type` read.
+uint64_t indicesFor(D3DPRIMITIVETYPE type, UINT count) {
+    switch (type) {
+        case D3DPT_POINTLIST: return count;
+        case D3DPT_LINELIST: return uint64_t(count) * 2;
+        case D3DPT_LINESTRIP: return uint64_t(count) + 1;
+        case D3DPT_TRIANGLELIST: return uint64_t(count) * 3;
+        default: return uint64_t(count) + 2;
+    }
+}
+
+// A UP draw's arrays: `count` vertices, the last one read only as far as its
+// elements reach (nothing past the array is read), and the indices.
+struct UserArrays {
+    const uint8_t* vertices;
+    UINT stride;
+    UINT count;
+    size_t extent;
+    const uint8_t* indices;
+    size_t indexBytes;
+};
+
+// Copies the arrays (the application's are valid only during the call) into
+// the queue slot's own buffer when they fit: no reference count changes, as
+// the slot is the API thread's again only once the draw is rendered. Else
+// into buffers of the device's ring, which the draw holds (and the queue's
+// byte budget counts). Sets stream 0; returns the indices' copy.
+template <class NextBuffer>
+const uint8_t* copyUserArrays(const UserArrays& a, uint8_t* slotCopy, GeometryInput& in, NextBuffer nextBuffer) {
+    const size_t vertexBytes = a.count == 0 || a.extent == 0 ? 0 : size_t(a.count - 1) * a.stride + a.extent;
+    const size_t indexOffset = (vertexBytes + 15) & ~size_t(15);
+    StreamInput& s = in.streams[0];
+    if (slotCopy && indexOffset + a.indexBytes <= pipeline::DrawQueue::kSlotCopyBytes) {
+        if (vertexBytes) {
+            std::memcpy(slotCopy, a.vertices, vertexBytes);
+            s.data = slotCopy;
+            s.size = vertexBytes;
+            s.stride = a.stride;
+        }
+        if (a.indexBytes == 0) return nullptr;
+        std::memcpy(slotCopy + indexOffset, a.indices, a.indexBytes);
+        return slotCopy + indexOffset;
+    }
+    if (vertexBytes) {
+        std::shared_ptr<std::vector<uint8_t>>& buffer = nextBuffer();
+        s.data = copyUserBytes(a.vertices, vertexBytes, buffer);
+        s.size = vertexBytes;
+        s.stride = a.stride;
+        s.keepAlive = buffer;
+        in.copiedBytes += vertexBytes;
+    }
+    if (a.indexBytes == 0) return nullptr;
+    std::shared_ptr<std::vector<uint8_t>>& buffer = nextBuffer();
+    const uint8_t* indices = copyUserBytes(a.indices, a.indexBytes, buffer);
+    in.indices.keepAlive = buffer;
+    in.copiedBytes += a.indexBytes;
+    return indices;
 }
 
 // `in` as a default GeometryInput, field by field: assigning a temporary
@@ -133,11 +178,13 @@ StreamInput copyUserVertices(const uint8_t* data, UINT stride, UINT count, size_
 // added to GeometryInput must be reset here too: the size check says so.)
 static_assert(sizeof(void*) != 8 || sizeof(GeometryInput) == 816, "resetInput: reset the new fields");
 void resetInput(GeometryInput& in) {
+    // Written only where not already reset: the render thread has read the
+    // slot, and a store to a cache line it holds takes the line from its core.
     for (StreamInput& s : in.streams) {
         if (s.keepAlive) s.keepAlive.reset();
-        s.data = nullptr;
-        s.size = 0;
-        s.stride = 0;
+        if (s.data) s.data = nullptr;
+        if (s.size) s.size = 0;
+        if (s.stride) s.stride = 0;
     }
     if (in.indices.keepAlive) in.indices.keepAlive.reset();
     in.indices.data = nullptr;
@@ -157,7 +204,7 @@ std::shared_ptr<std::vector<uint8_t>>& Device::nextUserCopy() const {
     return buffer;
 }
 
-void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw) const {
+void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy) const {
     FrozenState& frozen = frozenState();
     if (frozen.changed & kFrozenGeometry) {
         freezeGeometryState(frozen.geometry);
@@ -173,20 +220,22 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
     in.layout = g.layout;
 
     // streams
+    const uint64_t indexCount = request.indexed ? indicesFor(request.primitiveType, request.primitiveCount) : 0;
+    const uint8_t* userIndices = nullptr;  // the copy of a UP draw's indices
     if (request.userVertices) {
         const size_t extent = g.stream0Extent;
         const auto* bytes = static_cast<const uint8_t*>(request.userVertices);
+        // Indices address the array absolutely (reference
+        // test_drawindexedprimitiveup): copy MinVertexIndex .. + NumVertices
+        // and shift the indices back by MinVertexIndex.
         if (request.indexed) {
-            // Indices address the array absolutely (reference
-            // test_drawindexedprimitiveup): copy MinVertexIndex .. + NumVertices
-            // and shift the indices back by MinVertexIndex.
-            in.streams[0] = copyUserVertices(bytes + size_t(request.firstVertex) * request.userStride, request.userStride,
-                                             request.vertexCount, extent, nextUserCopy());
+            bytes += size_t(request.firstVertex) * request.userStride;
             in.baseVertexIndex = -int64_t(request.firstVertex);
-        } else {
-            in.streams[0] = copyUserVertices(bytes, request.userStride, request.vertexCount, extent, nextUserCopy());
         }
-        in.copiedBytes += in.streams[0].size;
+        const UserArrays arrays{bytes, request.userStride, request.vertexCount, extent,
+                                static_cast<const uint8_t*>(request.userIndices),
+                                indexCount * (request.userIndexFormat == D3DFMT_INDEX32 ? 4 : 2)};
+        userIndices = copyUserArrays(arrays, slotCopy, in, [this]() -> auto& { return nextUserCopy(); });
     } else {
         for (unsigned s = 0; s < kMaxStreams; ++s) {
             const StreamBinding& b = st.streams[s];
@@ -205,24 +254,11 @@ void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw
 
     // indices
     if (request.indexed) {
-        const uint64_t indices = [&] {
-            switch (request.primitiveType) {
-                case D3DPT_POINTLIST: return uint64_t(request.primitiveCount);
-                case D3DPT_LINELIST: return uint64_t(request.primitiveCount) * 2;
-                case D3DPT_LINESTRIP: return uint64_t(request.primitiveCount) + 1;
-                case D3DPT_TRIANGLELIST: return uint64_t(request.primitiveCount) * 3;
-                default: return uint64_t(request.primitiveCount) + 2;
-            }
-        }();
         IndexInput& ii = in.indices;
         if (request.userIndices) {
             ii.indexSize = request.userIndexFormat == D3DFMT_INDEX32 ? 4 : 2;
-            const auto* bytes = static_cast<const uint8_t*>(request.userIndices);
-            std::shared_ptr<std::vector<uint8_t>>& copy = nextUserCopy();
-            ii.data = copyUserBytes(bytes, indices * ii.indexSize, copy);
-            ii.count = indices;
-            ii.keepAlive = copy;
-            in.copiedBytes += indices * ii.indexSize;
+            ii.data = userIndices;
+            ii.count = indexCount;
         } else if (st.indices) {
             const IndexBuffer& ib = *st.indices.get();
             ii.indexSize = uint8_t(ib.indexSize());

@@ -48,7 +48,7 @@ HRESULT Device::processVertices(UINT srcStartIndex, UINT destIndex, UINT vertexC
     request.firstVertex = srcStartIndex;
     request.vertexCount = vertexCount;
     DrawCall draw;
-    freezeGeometry(request, draw);
+    freezeGeometry(request, draw, nullptr);
     for (unsigned set = 0; set < kMaxTextureStages; ++set)
         if (out[Semantic(unsigned(Semantic::TexCoord0) + set)].present) draw.vertex.stages[set].used = true;
     if (draw.input.primitiveCount == 0) {

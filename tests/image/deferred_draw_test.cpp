@@ -8,7 +8,10 @@
 // under D3D8CPU_THREADS=1, 2 and 8 (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <iterator>
+#include <vector>
 
 #include "raster_image_test_support.h"
 
@@ -128,6 +131,45 @@ TEST(DeferredDraws, BigUserArraysBeyondTheQueueByteBudget) {
                   D3D_OK);
     }
     EXPECT_EQ(support::renderTargetPixel(device.get(), 10, 10) & 0xffffff, 200u);
+}
+
+// A UP draw's arrays are copied into the queue slot's own buffer when they
+// fit in DrawQueue::kSlotCopyBytes (vertices, then the indices), into the
+// device's ring of buffers when not. 600 indexed draws (more than the queue
+// holds, so every slot's buffer is written again while other slots wait),
+// alternating between 4 vertices with 6 indices and 400 vertices with 600
+// indices (about 8 KB), each adding 1 to one channel of the quad in turn:
+// 200 in each channel unless a copy was overwritten before its draw rendered.
+TEST(DeferredDraws, IndexedUserArraysInTheSlotAndInTheRing) {
+    D3D8CPU_DEVICE(device);
+    prepare(device.get());
+    ASSERT_EQ(device->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE), D3D_OK);
+    ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+    constexpr UINT kFirst = 3;  // MinVertexIndex: the indices address the array absolutely
+    const D3DCOLOR steps[3] = {0xff000001, 0xff000100, 0xff010000};
+    std::vector<TlVertex> vertices[3];
+    for (int c = 0; c < 3; ++c) {
+        vertices[c].assign(kFirst + 400, TlVertex{0, 0, 0.5f, 1, steps[c]});
+        vertices[c][kFirst + 0] = {20, 20, 0.5f, 1, steps[c]};
+        vertices[c][kFirst + 1] = {28, 20, 0.5f, 1, steps[c]};
+        vertices[c][kFirst + 2] = {20, 28, 0.5f, 1, steps[c]};
+        vertices[c][kFirst + 3] = {28, 28, 0.5f, 1, steps[c]};
+    }
+    // The quad, then degenerate triangles on vertex kFirst + 4 (at 0, 0).
+    std::vector<WORD> indices(600, WORD(kFirst + 4));
+    const WORD quad[6] = {kFirst, kFirst + 1, kFirst + 2, kFirst + 2, kFirst + 1, kFirst + 3};
+    std::copy(std::begin(quad), std::end(quad), indices.begin());
+    for (int i = 0; i < 600; ++i) {
+        const bool big = i % 2 != 0;
+        const UINT vertexCount = big ? 400 : 4, triangles = big ? 200 : 2;
+        ASSERT_EQ(device->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, kFirst, vertexCount, triangles, indices.data(),
+                                                 D3DFMT_INDEX16, vertices[i % 3].data(), sizeof(TlVertex)),
+                  D3D_OK);
+    }
+    EXPECT_EQ(support::renderTargetPixel(device.get(), 24, 24) & 0xffffff, 0x00c8c8c8u);
+    EXPECT_EQ(support::renderTargetPixel(device.get(), 30, 24) & 0xffffff, 0u);
 }
 
 }  // namespace

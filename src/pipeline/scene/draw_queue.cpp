@@ -30,12 +30,11 @@ void ClipStatusChange::applyTo(uint32_t& clipUnion, uint32_t& clipIntersection) 
 DrawQueue::DrawQueue(const RendererOptions& options)
     : m_renderer(options), m_deferred(!options.reference && options.threads > 1) {
     m_slots.resize(m_deferred ? kCapacity : 1);
+    m_copies.resize(m_slots.size());
     if (m_deferred) {
-        m_ahead.resize(kCapacity);
-        m_prepared.resize(kPreparedEntries);
-        m_preparedFor.resize(kPreparedEntries, 0);
+        m_held.resize(kCapacity);
+        m_thread = std::thread([this] { renderLoop(); });
     }
-    if (m_deferred) m_thread = std::thread([this] { renderLoop(); });
 }
 
 DrawQueue::~DrawQueue() {
@@ -52,11 +51,17 @@ DrawCall& DrawQueue::acquire() {
     DrawCall* draw = &m_slots[0];
     if (m_deferred) {
         // A full ring (or budget) lets the API thread go on once it is half empty.
-        if (!roomFor(kCapacity - 1, 0)) waitForRoom(kCapacity / 2, 0);
-        draw = &m_slots[m_submitted.load(std::memory_order_relaxed) % kCapacity];  // only this thread writes it
+        if (!roomSeen(kCapacity - 1)) waitForRoom(kCapacity / 2, 0);
+        draw = &m_slots[m_api.submitted.load(std::memory_order_relaxed) % kCapacity];  // only this thread writes it
     }
     m_acquired = draw;
     return *draw;
+}
+
+uint8_t* DrawQueue::acquiredCopy() {
+    std::unique_ptr<uint8_t[]>& copy = m_copies[size_t(m_acquired - m_slots.data())];
+    if (!copy) copy = std::make_unique_for_overwrite<uint8_t[]>(kSlotCopyBytes);
+    return copy.get();
 }
 
 void DrawQueue::commit() {
@@ -64,37 +69,24 @@ void DrawQueue::commit() {
     if (!m_deferred) {
         m_clip.add(m_renderer.draw(m_slots[0]));
         release(m_slots[0]);
-        m_submitted.store(m_submitted.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+        m_api.submitted.store(m_api.submitted.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
         return;
     }
-    const uint64_t index = m_submitted.load(std::memory_order_relaxed);
-    DrawCall& draw = m_slots[index % kCapacity];
-    Ahead& ahead = m_ahead[index % kCapacity];
-    ahead.prepared = nullptr;
-    if (DrawFrontEnd::suits(draw)) {
-        const uint64_t rendered = m_rendered.load();
-        const size_t entry = m_nextPrepared % kPreparedEntries;
-        if (index - rendered >= kPrepareBehind && m_preparedFor[entry] <= rendered) {
-            m_frontEnd.prepare(draw, m_prepared[entry]);
-            m_preparedFor[entry] = index + 1;
-            ++m_nextPrepared;
-            ahead.prepared = &m_prepared[entry];
-        }
-    }
-    if (ahead.prepared) {
-        // The tiles do not read the vertices and indices: their buffers (a UP
-        // draw's copy) go back to the API thread's reuse now, and their
-        // reference counts stay on this core.
-        releaseInput(draw);
-    }
-    // Found on this thread, which froze the stages: the render thread then
-    // does not walk the eight stages' cache lines after every draw to find none.
-    ahead.palettes = holdsPalettes(draw);
+    const uint64_t index = m_api.submitted.load(std::memory_order_relaxed);
+    const DrawCall& draw = m_slots[index % kCapacity];
+    m_held[index % kCapacity] = {holdsInput(draw), holdsPalettes(draw)};
     const bool big = draw.input.primitiveCount >= kBigDrawPrimitives;
-    m_bytes.fetch_add(draw.input.copiedBytes);
-    if (big) m_urgent.store(true);
-    m_submitted.store(index + 1);
-    if (m_renderSleeping.load() && (big || index + 1 - m_rendered.load() >= kWakeBatch)) wakeRenderThread();
+    // Only this thread writes its counters: a plain add, no locked one.
+    m_api.bytes.store(m_api.bytes.load(std::memory_order_relaxed) + draw.input.copiedBytes, std::memory_order_relaxed);
+    if (big) m_flags.urgent.store(true);
+    // A plain (release) store for a small draw: a locked one waits until
+    // every store of the freeze owns its cache line, some of them lines the
+    // render thread read. The check of the sleeping flag may then run before
+    // the store is seen and miss a render thread going to sleep: the next
+    // draw's check, or waitForRoom, wakes it (see renderLoop).
+    m_api.submitted.store(index + 1, big ? std::memory_order_seq_cst : std::memory_order_release);
+    if (m_flags.renderSleeping.load() && (big || index + 1 - m_render.rendered.load() >= kWakeBatch))
+        wakeRenderThread();
 }
 
 // Lets go of what a rendered draw held for itself (buffers, user data,
@@ -110,6 +102,12 @@ void DrawQueue::release(DrawCall& draw) {
 void DrawQueue::releasePalettes(DrawCall& draw) {
     for (TextureStage& stage : draw.pixel.stages)
         if (stage.palette) stage.palette.reset();
+}
+
+bool DrawQueue::holdsInput(const DrawCall& draw) {
+    for (const StreamInput& stream : draw.input.streams)
+        if (stream.keepAlive) return true;
+    return bool(draw.input.indices.keepAlive);
 }
 
 bool DrawQueue::holdsPalettes(const DrawCall& draw) {
@@ -128,7 +126,7 @@ void DrawQueue::releaseInput(DrawCall& draw) {
 // API thread while nothing renders; not the slot acquire() gave out (a freeze
 // may flush: a MANAGED texture's upload), which is being frozen into.
 void DrawQueue::releaseShared() {
-    const uint64_t submitted = m_submitted.load(std::memory_order_relaxed);
+    const uint64_t submitted = m_api.submitted.load(std::memory_order_relaxed);
     const uint64_t first = std::max(m_sharedReleased, submitted > m_slots.size() ? submitted - m_slots.size() : 0);
     for (uint64_t i = first; i < submitted; ++i) {
         DrawCall& draw = m_slots[i % m_slots.size()];
@@ -141,7 +139,7 @@ void DrawQueue::releaseShared() {
 }
 
 ClipStatusChange DrawQueue::finish() {
-    if (m_deferred && !roomFor(0, 0)) waitForRoom(0, 0);
+    if (m_deferred && !roomSeen(0)) waitForRoom(0, 0);
     releaseShared();
     // Every draw is rendered: the render thread does not touch m_clip again
     // before the next commit.
@@ -153,21 +151,44 @@ ClipStatusChange DrawQueue::finish() {
 // At most `pending` draws queued, and `bytes` more fit in the budget (always
 // true of an empty queue).
 bool DrawQueue::roomFor(uint64_t pending, size_t bytes) const {
-    const uint64_t queued = m_submitted.load() - m_rendered.load();
-    return queued <= pending && (queued == 0 || m_bytes.load() + bytes <= kByteBudget);
+    const size_t renderedBytes = m_render.bytes.load();  // before the count, as in readRenderSide
+    const uint64_t queued = m_api.submitted.load() - m_render.rendered.load();
+    const size_t queuedBytes = m_api.bytes.load() - renderedBytes;
+    return queued <= pending && (queued == 0 || queuedBytes + bytes <= kByteBudget);
+}
+
+// The render side read again only when the values last read say no: they
+// are never ahead of the real ones, so a yes from them holds.
+bool DrawQueue::roomSeen(uint64_t pending) {
+    auto room = [&] {
+        const uint64_t queued = m_api.submitted.load(std::memory_order_relaxed) - m_api.renderedSeen;
+        return queued <= pending &&
+               (queued == 0 || m_api.bytes.load(std::memory_order_relaxed) - m_api.renderedBytesSeen <= kByteBudget);
+    };
+    if (room()) return true;
+    readRenderSide();
+    return room();
+}
+
+// The bytes first: then they are never newer than the count (the render
+// thread adds them before it counts the draw), and the room they give holds.
+void DrawQueue::readRenderSide() {
+    m_api.renderedBytesSeen = m_render.bytes.load();
+    m_api.renderedSeen = m_render.rendered.load();
 }
 
 void DrawQueue::waitForRoom(uint64_t pending, size_t bytes) {
     std::unique_lock lock(m_mutex);
-    m_waitPending.store(pending);
-    m_waitBytes.store(bytes);
-    m_apiWaiting.store(true);
-    if (m_renderSleeping.load()) {
+    m_flags.waitPending.store(pending);
+    m_flags.waitBytes.store(bytes);
+    m_flags.apiWaiting.store(true);
+    if (m_flags.renderSleeping.load()) {
         m_wake = true;
         m_work.notify_one();
     }
     m_space.wait(lock, [&] { return roomFor(pending, bytes); });
-    m_apiWaiting.store(false);
+    m_flags.apiWaiting.store(false);
+    readRenderSide();
 }
 
 void DrawQueue::wakeRenderThread() {
@@ -180,31 +201,37 @@ void DrawQueue::wakeRenderThread() {
 
 void DrawQueue::renderLoop() {
     for (;;) {
-        const uint64_t index = m_rendered.load(std::memory_order_relaxed);  // only this thread writes it
-        if (m_submitted.load() == index) {
+        const uint64_t index = m_render.rendered.load(std::memory_order_relaxed);  // only this thread writes it
+        if (m_render.submittedSeen == index) m_render.submittedSeen = m_api.submitted.load();
+        if (m_render.submittedSeen == index) {
             // Sequentially consistent flag and counters: either the API thread
             // sees the render thread asleep and wakes it, or the predicate sees
             // what it queued.
             std::unique_lock lock(m_mutex);
-            m_renderSleeping.store(true);
+            m_flags.renderSleeping.store(true);
+            // An API thread waiting for room (or for the end, in finish) is
+            // woken by this thread only: it may have found this one awake
+            // and so not have woken it.
             m_work.wait(lock, [&] {
-                return m_stop || m_wake || m_urgent.load() || m_submitted.load() - index >= kWakeBatch;
+                const uint64_t queued = m_api.submitted.load() - index;
+                return m_stop || m_wake || m_flags.urgent.load() || queued >= kWakeBatch ||
+                       (queued > 0 && m_flags.apiWaiting.load());
             });
-            m_renderSleeping.store(false);
+            m_flags.renderSleeping.store(false);
             m_wake = false;
-            m_urgent.store(false);
-            if (m_stop && m_submitted.load() == index) return;  // everything is rendered
+            m_flags.urgent.store(false);
+            if (m_stop && m_api.submitted.load() == index) return;  // everything is rendered
             continue;
         }
         DrawCall& draw = m_slots[index % kCapacity];
         const size_t bytes = draw.input.copiedBytes;
-        const Ahead& ahead = m_ahead[index % kCapacity];
-        m_clip.add(ahead.prepared ? m_renderer.draw(draw, *ahead.prepared) : m_renderer.draw(draw));
-        if (!ahead.prepared) releaseInput(draw);  // a prepared draw's went on the API thread
-        if (ahead.palettes) releasePalettes(draw);
-        m_bytes.fetch_sub(bytes);
-        m_rendered.store(index + 1);
-        if (m_apiWaiting.load() && roomFor(m_waitPending.load(), m_waitBytes.load())) {
+        const Held held = m_held[index % kCapacity];
+        m_clip.add(m_renderer.draw(draw));
+        if (held.input) releaseInput(draw);
+        if (held.palettes) releasePalettes(draw);
+        m_render.bytes.store(m_render.bytes.load(std::memory_order_relaxed) + bytes, std::memory_order_relaxed);
+        m_render.rendered.store(index + 1);
+        if (m_flags.apiWaiting.load() && roomFor(m_flags.waitPending.load(), m_flags.waitBytes.load())) {
             std::lock_guard lock(m_mutex);  // the API thread is in wait() or sees the room itself
             m_space.notify_one();
         }

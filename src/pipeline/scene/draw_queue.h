@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "pipeline/draw_call.h"
-#include "pipeline/draw_front_end.h"
 #include "pipeline/renderer.h"
 
 namespace d3d8cpu::pipeline {
@@ -44,12 +43,6 @@ public:
     // and a full queue lets the API thread go on once it is half empty.
     static constexpr uint64_t kWakeBatch = 32;
     static constexpr uint32_t kBigDrawPrimitives = 64;
-    // The API thread runs a small draw's front end itself (DrawFrontEnd) when
-    // at least this many draws wait before it: the render thread is behind,
-    // and the two threads then share the work of a run of small draws. Either
-    // thread's front end gives the same bits, so the picture does not depend
-    // on which ran it.
-    static constexpr uint64_t kPrepareBehind = 2 * kWakeBatch;
 
     explicit DrawQueue(const RendererOptions& options);
     ~DrawQueue();  // renders what is queued, then stops the render thread
@@ -65,6 +58,11 @@ public:
     // holds. Freezing in place writes the draw once, on the API thread, and
     // the render thread reads it where it is.
     DrawCall& acquire();
+    // The acquired slot's own buffer of kSlotCopyBytes for what a draw copies
+    // (a UP draw's arrays): the slot's until its draw is rendered, so that
+    // the copy needs no reference count moving between the threads' cores.
+    static constexpr size_t kSlotCopyBytes = 4096;
+    uint8_t* acquiredCopy();
     // Queues (or, immediate, renders) the draw frozen into acquire()'s slot.
     // Without commit() the slot is simply given out again.
     void commit();
@@ -83,42 +81,61 @@ private:
     void release(DrawCall& draw);
     static void releaseInput(DrawCall& draw);  // the streams' and indices' buffers
     static void releasePalettes(DrawCall& draw);
+    static bool holdsInput(const DrawCall& draw);
     static bool holdsPalettes(const DrawCall& draw);
     void releaseShared();
     void wakeRenderThread();
     bool roomFor(uint64_t pending, size_t bytes) const;
+    bool roomSeen(uint64_t pending);  // API thread: roomFor, reading the render side only when needed
+    void readRenderSide();            // API thread: m_api's copies of the render side's counters
     void waitForRoom(uint64_t pending, size_t bytes);
 
     Renderer m_renderer;  // used by the render thread only once it runs
     const bool m_deferred;
 
     // A single-producer single-consumer ring: slot i % kCapacity belongs to
-    // the API thread until m_submitted passes i, then to the render thread
-    // until m_rendered passes i. The counters are the hand-over (no lock per
+    // the API thread until m_api.submitted passes i, then to the render
+    // thread until m_render.rendered passes i. The counters are the hand-over (no lock per
     // draw); the mutex and condition variables only put a side to sleep.
     std::vector<DrawCall> m_slots;  // kCapacity slots (one when immediate)
-    // Beside each slot: its front end, when the API thread ran it.
-    struct Ahead {
-        const PreparedDraw* prepared = nullptr;  // its front end, when the API thread ran it
-        bool palettes = false;  // a stage holds a palette copy (release it after rendering)
+    // Beside each slot, found by the API thread when it commits the draw, so
+    // that the render thread does not walk the slot's sixteen streams and
+    // eight stages (cache lines the API thread writes) to release nothing.
+    struct alignas(64) Held {  // a line each: the API thread writes one while the render thread reads another
+        bool input = false;     // a stream or the indices hold a buffer
+        bool palettes = false;  // a stage holds a palette copy
     };
-    std::vector<Ahead> m_ahead;  // kCapacity entries when deferred
-    // Prepared front ends, taken in turn (fewer than the slots, so that their
-    // memory stays in the caches): entry e is free once draw m_preparedFor[e]
-    // - 1 is rendered; when the next is not, the draw is not prepared.
-    static constexpr size_t kPreparedEntries = 128;
-    std::vector<PreparedDraw> m_prepared;
-    std::vector<uint64_t> m_preparedFor;  // API thread: 1 + the draw index using each entry (0: none)
-    uint64_t m_nextPrepared = 0;          // API thread
-    DrawFrontEnd m_frontEnd;              // the API thread's
-    std::atomic<uint64_t> m_submitted{0};
-    std::atomic<uint64_t> m_rendered{0};
-    std::atomic<size_t> m_bytes{0};        // copied bytes the queued draws hold
-    std::atomic<bool> m_renderSleeping{false};
-    std::atomic<bool> m_urgent{false};     // a big draw is queued
-    std::atomic<bool> m_apiWaiting{false};
-    std::atomic<uint64_t> m_waitPending{0};  // the API thread waits for at most this many queued draws
-    std::atomic<size_t> m_waitBytes{0};      // ... and this many more bytes to fit
+    std::vector<Held> m_held;  // kCapacity entries when deferred
+    std::vector<std::unique_ptr<uint8_t[]>> m_copies;  // beside each slot, made on first use
+
+    // The hand-over's counters, each on its own cache line with what only its
+    // thread writes: on this machine a cache line moving between the cores
+    // costs about 0.3 µs, as much as a small draw's whole work. Each thread
+    // keeps the last value it read of the other's counter and reads it
+    // again only when that one says the queue is full (or empty).
+    struct alignas(64) ApiCounters {
+        std::atomic<uint64_t> submitted{0};
+        std::atomic<size_t> bytes{0};  // copied bytes of the draws submitted so far
+        uint64_t renderedSeen = 0;     // m_render.rendered, as last read
+        size_t renderedBytesSeen = 0;  // m_render.bytes, as last read
+    };
+    struct alignas(64) RenderCounters {
+        std::atomic<uint64_t> rendered{0};
+        std::atomic<size_t> bytes{0};  // copied bytes of the draws rendered so far
+        uint64_t submittedSeen = 0;    // m_api.submitted, as last read
+    };
+    // Written when a side goes to sleep or wakes (read every draw, so apart
+    // from the counters that change every draw).
+    struct alignas(64) Flags {
+        std::atomic<bool> renderSleeping{false};
+        std::atomic<bool> urgent{false};  // a big draw is queued
+        std::atomic<bool> apiWaiting{false};
+        std::atomic<uint64_t> waitPending{0};  // the API thread waits for at most this many queued draws
+        std::atomic<size_t> waitBytes{0};      // ... and this many more bytes to fit
+    };
+    ApiCounters m_api;
+    RenderCounters m_render;
+    Flags m_flags;
     uint64_t m_sharedReleased = 0;  // API thread: slots before this let go of their textures and targets
     DrawCall* m_acquired = nullptr;  // API thread: the slot being frozen into (acquired, not committed)
     ClipStatusChange m_clip;  // the render thread's until finish() has seen every draw rendered
