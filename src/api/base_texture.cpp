@@ -50,6 +50,11 @@ SurfaceStorage BaseTexture::storage(UINT face, UINT level) const {
     return SurfaceStorage{m_memory, sub.offset, sub.layout.rowPitch, sub.layout.slicePitch};
 }
 
+SurfaceAddress BaseTexture::storageAddress(UINT face, UINT level) const {
+    const SubresourceLayout& sub = m_layout.at(face, level);
+    return SurfaceAddress{m_memory.get(), sub.offset, sub.layout.rowPitch};
+}
+
 SurfaceStorage BaseTexture::sampledStorage(UINT face, UINT level) const {
     if (!m_deviceMemory) return storage(face, level);
     const SubresourceLayout& sub = m_layout.at(face, level);

@@ -62,6 +62,11 @@ public:
     // What a draw samples: the device copy of a MANAGED texture once
     // prepareForDraw() has made one, otherwise the application's copy.
     SurfaceStorage sampledStorage(UINT face, UINT level) const;
+    // Which memory sampledStorage() gives (every face and level is in it),
+    // without a copy of the reference: a draw's freeze asks every time.
+    const core::ResourceMemory* sampledMemory() const { return m_deviceMemory ? m_deviceMemory.get() : m_memory.get(); }
+    // storage()'s memory, offset and pitch, without a copy of the reference.
+    SurfaceAddress storageAddress(UINT face, UINT level) const;
     // Called by a draw (and PreLoad) before sampling: a MANAGED texture
     // uploads its dirty regions (everything after an eviction).
     void prepareForDraw();

@@ -49,8 +49,8 @@ float wBufferScale(const D3DMATRIX& p) {
 
 FrozenTarget frozenTarget(const Surface* surface) {
     if (!surface) return {};
-    const SurfaceStorage storage = surface->storage();
-    return {surface, storage.memory.get(), storage.offset, storage.pitch};
+    const SurfaceAddress storage = surface->storageAddress();
+    return {surface, storage.memory, storage.offset, storage.pitch};
 }
 
 }  // namespace

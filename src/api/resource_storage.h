@@ -20,4 +20,11 @@ struct SurfaceStorage {
     uint8_t* bits() const { return memory->data() + offset; }
 };
 
+// Where a SurfaceStorage is, for comparing: no reference held.
+struct SurfaceAddress {
+    const core::ResourceMemory* memory = nullptr;
+    size_t offset = 0;
+    uint32_t pitch = 0;
+};
+
 }  // namespace d3d8cpu::api

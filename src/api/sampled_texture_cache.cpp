@@ -20,10 +20,11 @@ const void* keyOf(const BaseTexture& texture) { return static_cast<const DeviceO
 
 }  // namespace
 
-std::shared_ptr<const pipeline::SampledTexture> SampledTextureCache::view(BaseTexture& texture) {
-    if (textureTypeOf(texture.type()) == pipeline::TextureType::None) return nullptr;
+const std::shared_ptr<const pipeline::SampledTexture>& SampledTextureCache::view(BaseTexture& texture) {
+    static const std::shared_ptr<const pipeline::SampledTexture> none;
+    if (textureTypeOf(texture.type()) == pipeline::TextureType::None) return none;
     const void* key = keyOf(texture);
-    const core::ResourceMemory* sampled = texture.sampledStorage(0, 0).memory.get();
+    const core::ResourceMemory* sampled = texture.sampledMemory();
     for (Entry& e : m_entries) {
         if (e.object == key && e.view->levels.front().memory.get() == sampled) return e.view;
     }
@@ -46,10 +47,18 @@ void SampledTextureCache::forget(const void* object) {
     }
 }
 
+// A view on cache lines of its own: the render thread reads it every draw,
+// while the API thread changes the reference count beside it (make_shared
+// puts the count just before the object).
+struct alignas(64) SampledTextureBox {
+    pipeline::SampledTexture value;
+};
+
 // Each face's and level's memory as the draw must read it, shared so that
 // the draw keeps it alive.
-std::shared_ptr<const pipeline::SampledTexture> SampledTextureCache::build(BaseTexture& texture) const {
-    auto sampled = std::make_shared<pipeline::SampledTexture>();
+std::shared_ptr<const pipeline::SampledTexture> SampledTextureCache::build(BaseTexture& texture) {
+    const auto box = std::make_shared<SampledTextureBox>();
+    pipeline::SampledTexture* sampled = &box->value;
     sampled->type = textureTypeOf(texture.type());
     sampled->format = &texture.formatInfo();
     sampled->levelCount = texture.levelCount();
@@ -70,7 +79,7 @@ std::shared_ptr<const pipeline::SampledTexture> SampledTextureCache::build(BaseT
             sampled->levels.push_back(std::move(view));
         }
     }
-    return sampled;
+    return std::shared_ptr<const pipeline::SampledTexture>(box, sampled);
 }
 
 }  // namespace d3d8cpu::api

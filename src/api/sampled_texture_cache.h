@@ -18,12 +18,13 @@ public:
     // prepareForDraw(). A cached view is reused while the memory the texture
     // is sampled from is the same: a view holds that memory, so a new device
     // copy (after an eviction) never has the address of the one cached.
-    std::shared_ptr<const pipeline::SampledTexture> view(BaseTexture& texture);
+    // The reference is the cache's: valid until the next view() or forget().
+    const std::shared_ptr<const pipeline::SampledTexture>& view(BaseTexture& texture);
     // The texture object at `object` is going away.
     void forget(const void* object);
 
 private:
-    std::shared_ptr<const pipeline::SampledTexture> build(BaseTexture& texture) const;
+    static std::shared_ptr<const pipeline::SampledTexture> build(BaseTexture& texture);
 
     struct Entry {
         const void* object = nullptr;

@@ -89,6 +89,11 @@ Surface::~Surface() { device().releaseVideoMemory(m_videoMemory); }
 
 SurfaceStorage Surface::storage() const { return m_texture ? m_texture->storage(m_face, m_level) : m_storage; }
 
+SurfaceAddress Surface::storageAddress() const {
+    if (m_texture) return m_texture->storageAddress(m_face, m_level);
+    return SurfaceAddress{m_storage.memory.get(), m_storage.offset, m_storage.pitch};
+}
+
 void Surface::contentsChanged(const TexelBox& box) {
     if (m_texture) {
         m_texture->contentsChanged(m_face, m_level, box);

@@ -49,6 +49,9 @@ public:
     // The memory the application locks (for a managed texture level, the
     // system copy). Render targets and depth buffers are drawn into here.
     SurfaceStorage storage() const;
+    // storage()'s memory, offset and pitch, without a copy of the reference
+    // (a draw's freeze asks every time).
+    SurfaceAddress storageAddress() const;
     // After the device itself changed texels of `box` (CopyRects, Clear,
     // GetFrontBuffer, drawing): a SYSTEMMEM texture level becomes dirty there,
     // a managed level's device copy gets the same texels, caches see a new version.

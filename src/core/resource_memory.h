@@ -11,7 +11,10 @@
 
 namespace d3d8cpu::core {
 
-class ResourceMemory {
+// On cache lines of its own: the render thread reads the data pointer and
+// changes the version every draw, while the API thread changes the reference
+// count (in a block shared_ptr allocates apart, which must not share a line).
+class alignas(64) ResourceMemory {
 public:
     // Zero-filled, 64-byte aligned. Returns nullptr when the allocation fails.
     static std::shared_ptr<ResourceMemory> allocate(size_t bytes);
