@@ -87,7 +87,8 @@ void shadeAndOutput(void* context, PixelBatch& batch, SampleBatch& samples) {
 // What every thread rendering the draw's tiles reads; nothing in it changes
 // while the tiles render.
 struct Renderer::TileWork {
-    std::span<const PartView> parts;
+    const Part* parts;
+    unsigned partCount;
     std::span<const uint32_t> tiles;
     const raster::DrawInterpolation& interpolation;
     const DrawCall& draw;
@@ -114,12 +115,12 @@ struct Renderer::TileWork {
         LazyRasterizer rasterizers[kMaxParts];
         for (size_t i; (i = nextTile()) < tiles.size();) {
             const uint32_t tile = tiles[i];
-            const PixelRect rect = parts[0].bins->tileRect(tile);
-            for (size_t p = 0; p < parts.size(); ++p) {
-                const auto primitives = parts[p].bins->primitives(tile);
+            const PixelRect rect = parts[0].bins.tileRect(tile);
+            for (unsigned p = 0; p < partCount; ++p) {
+                const auto primitives = parts[p].bins.primitives(tile);
                 if (primitives.empty()) continue;
                 if (!rasterizers[p]) {
-                    rasterizers[p].emplace(*parts[p].setup, interpolation, draw.raster,
+                    rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster,
                                            raster::BatchSink{&shadeAndOutput, &stages});
                     rasterizers[p]->deferBatchDefaults(layout, draw.raster.pointSprite);
                     if (fused) rasterizers[p]->setFusedFill(fused);
@@ -134,6 +135,22 @@ Renderer::Renderer(const RendererOptions& options) : m_reference(options.referen
     const unsigned threads = options.reference ? 1 : options.threads;
     if (threads > 1) m_pool = std::make_unique<core::WorkerPool>(threads);
     m_parts.resize(threads > 1 ? kMaxParts : 1);
+}
+
+const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& layout, const RasterState& state) {
+    auto& cache = m_interpolation;
+    // VertexLayout is bytes only (no padding), so memcmp compares its values.
+    static_assert(std::has_unique_object_representations_v<VertexLayout>);
+    if (!cache.valid || std::memcmp(&cache.layout, &layout, sizeof layout) != 0 ||
+        cache.flatShading != state.flatShading || cache.pointSprite != state.pointSprite) {
+        cache.value = raster::makeInterpolation(layout, state);
+        cache.layout = layout;
+        cache.flatShading = state.flatShading;
+        cache.pointSprite = state.pointSprite;
+        cache.valid = true;
+        ++cache.generation;
+    }
+    return cache.value;
 }
 
 const Renderer::PixelEntry& Renderer::pixelFor(const DrawCall& draw) {
@@ -172,7 +189,7 @@ const output::OutputStage& Renderer::outputStageFor(const DrawCall& draw) {
 const kernels::FusedFill* Renderer::fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation) {
     auto same = [&](const FusedEntry& e) {
         return e.valid && e.pixel == draw.versions.pixel && e.output == draw.versions.output &&
-               e.interpolation == m_interpolation.generation();
+               e.interpolation == m_interpolation.generation;
     };
     if (draw.versions.pixel != 0 && draw.versions.output != 0) {
         for (unsigned k = 0; k < kPixelEntries; ++k) {
@@ -189,7 +206,7 @@ const kernels::FusedFill* Renderer::fusedFillFor(const DrawCall& draw, const ras
     e.fill = kernels::FusedFill::choose(draw, interpolation, m_reference);
     e.pixel = draw.versions.pixel;
     e.output = draw.versions.output;
-    e.interpolation = m_interpolation.generation();
+    e.interpolation = m_interpolation.generation;
     e.valid = true;
     return e.fill ? &*e.fill : nullptr;
 }
@@ -221,7 +238,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     DeferredAssembly deferred;
     processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
-    const raster::DrawInterpolation& interpolation = m_interpolation.get(m_primitives.layout, draw.raster);
+    const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
     // The pixel shading (kept while the pixel version is known: the draw's
     // pixel state is then not read at all) and D3DRS_WRAPn.
     const PixelEntry& pixel = pixelFor(draw);
@@ -266,41 +283,23 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
             if (m_tileMarks[tile]) m_tiles.push_back(tile);
         tiles = m_tiles;
     }
-    PartView views[kMaxParts];
-    for (unsigned p = 0; p < parts; ++p) views[p] = {&m_parts[p].setup, &m_parts[p].bins};
-    if (!tiles.empty()) renderTiles(draw, {views, parts}, tiles, interpolation, pixel, m_primitives.layout);
-    return outcome;
-}
+    if (tiles.empty()) return outcome;
 
-DrawOutcome Renderer::draw(const DrawCall& draw, const PreparedDraw& prepared) {
-    if (!draw.output.color || draw.raster.scissor.empty()) return {};
-    const raster::DrawInterpolation& interpolation = m_interpolation.get(prepared.layout, draw.raster);
-    const PixelEntry& pixel = pixelFor(draw);
-    const PartView view{&prepared.setup, &prepared.bins};
-    const std::span<const uint32_t> tiles = prepared.bins.activeTiles();
-    if (!tiles.empty()) renderTiles(draw, {&view, 1}, tiles, interpolation, pixel, prepared.layout);
-    return prepared.outcome;
-}
-
-void Renderer::renderTiles(const DrawCall& draw, std::span<const PartView> parts, std::span<const uint32_t> tiles,
-                           const raster::DrawInterpolation& interpolation, const PixelEntry& pixel,
-                           const VertexLayout& layout) {
     // Kernels chosen once per draw (or kept from the draw before), shared read-only.
     const PixelShading& shading = *pixel.shading;
     const output::OutputStage& output = outputStageFor(draw);
     const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
-    TileWork work{parts, tiles, interpolation, draw, layout, {&shading, &output}, fused};
-    const bool small =
-        parts.size() == 1 && (tiles.size() == 1 || boundsArea(*parts[0].setup, kInlinePixels) <= kInlinePixels);
+    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}, fused};
+    const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
     if (m_pool && !small) {
         m_pool->run(work);
     } else {
         work.renderInline();
     }
 
-    const OutputState& target = draw.output;
     target.color.memory->markChanged();
     if (target.depthStencil) target.depthStencil.memory->markChanged();
+    return outcome;
 }
 
 }  // namespace d3d8cpu::pipeline

@@ -7,12 +7,10 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <span>
 #include <vector>
 
 #include "core/worker_pool.h"
 #include "pipeline/draw_call.h"
-#include "pipeline/draw_front_end.h"
 #include "pipeline/geometry.h"
 #include "pipeline/kernels/fused_fill.h"
 #include "pipeline/output/output_stage.h"
@@ -23,6 +21,13 @@
 #include "pipeline/screen_primitives.h"
 
 namespace d3d8cpu::pipeline {
+
+// What a draw reports back to the device: its vertices' clip codes.
+struct DrawOutcome {
+    ScreenPrimitives::ClipCodes clipCodes = ScreenPrimitives::ClipCodes::None;
+    uint32_t clipUnion = 0;
+    uint32_t clipIntersection = 0;
+};
 
 struct RendererOptions {
     // The generic kernels only (D3DDEVTYPE_REF, and the oracle the fast paths
@@ -41,9 +46,6 @@ public:
     unsigned threads() const { return m_pool ? m_pool->participants() : 1; }
 
     DrawOutcome draw(const DrawCall& draw);
-    // The same for a draw whose front end DrawFrontEnd::prepare has run
-    // (elsewhere): only its tiles are rendered here, with the same bits.
-    DrawOutcome draw(const DrawCall& draw, const PreparedDraw& prepared);
 
     // Calls rows(context, first, end) over bands that partition [0, count),
     // one band per participant, on the pool when there is one and the work
@@ -62,6 +64,11 @@ private:
     };
     struct TileWork;
 
+    // The draw's interpolation layout, rebuilt only when what it depends on
+    // (the vertex layout, flat shading, point sprites) changed since the
+    // last draw: runs of small draws share it.
+    const raster::DrawInterpolation& interpolationFor(const VertexLayout& layout, const RasterState& state);
+
     // The draw's pixel shading, output stage and fused fill, kept while the
     // state versions they are built from (DrawCall::versions) stay the same;
     // version 0 builds them for the draw alone. Each is built over the
@@ -76,13 +83,6 @@ private:
     const PixelEntry& pixelFor(const DrawCall& draw);
     const output::OutputStage& outputStageFor(const DrawCall& draw);
     const kernels::FusedFill* fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation);
-    // The tiles of a set-up and binned draw, on the pool unless small.
-    struct PartView {
-        const raster::SetupBuffer* setup;
-        const raster::Bins* bins;
-    };
-    void renderTiles(const DrawCall& draw, std::span<const PartView> parts, std::span<const uint32_t> tiles,
-                     const raster::DrawInterpolation& interpolation, const PixelEntry& pixel, const VertexLayout& layout);
 
     const bool m_reference;
     std::unique_ptr<core::WorkerPool> m_pool;  // null with one thread
@@ -92,7 +92,14 @@ private:
     std::vector<Part> m_parts;           // kMaxParts with a pool, else 1
     std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
     std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
-    InterpolationCache m_interpolation;
+    struct {
+        bool valid = false;
+        VertexLayout layout;
+        bool flatShading = false;
+        bool pointSprite = false;
+        raster::DrawInterpolation value;
+        uint64_t generation = 0;  // counts the rebuilds (the fused fill's key)
+    } m_interpolation;
     // A few entries: applications switch between a few textures, each set
     // a pixel version of its own (api/frozen_state.h).
     static constexpr unsigned kPixelEntries = 4;

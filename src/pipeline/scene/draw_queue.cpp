@@ -33,8 +33,6 @@ DrawQueue::DrawQueue(const RendererOptions& options)
     m_copies.resize(m_slots.size());
     if (m_deferred) {
         m_held.resize(kCapacity);
-        m_prepared.resize(kPreparedEntries);
-        m_preparedFor.resize(kPreparedEntries, 0);
         m_thread = std::thread([this] { renderLoop(); });
     }
 }
@@ -75,24 +73,8 @@ void DrawQueue::commit() {
         return;
     }
     const uint64_t index = m_api.submitted.load(std::memory_order_relaxed);
-    DrawCall& draw = m_slots[index % kCapacity];
-    const PreparedDraw* prepared = nullptr;
-    // How far behind the render thread is: read every few draws, not every draw.
-    if (index % kPrepareReadEvery == 0) readRenderSide();
-    if (DrawFrontEnd::suits(draw)) {
-        const uint64_t rendered = m_api.renderedSeen;
-        const size_t entry = m_nextPrepared % kPreparedEntries;
-        if (index - rendered >= kPrepareBehind && m_preparedFor[entry] <= rendered) {
-            m_frontEnd.prepare(draw, m_prepared[entry]);
-            m_preparedFor[entry] = index + 1;
-            ++m_nextPrepared;
-            prepared = &m_prepared[entry];
-            // The tiles do not read the vertices and indices: their buffers
-            // go back now, and their reference counts stay on this core.
-            releaseInput(draw);
-        }
-    }
-    m_held[index % kCapacity] = {prepared, holdsInput(draw), holdsPalettes(draw)};
+    const DrawCall& draw = m_slots[index % kCapacity];
+    m_held[index % kCapacity] = {holdsInput(draw), holdsPalettes(draw)};
     const bool big = draw.input.primitiveCount >= kBigDrawPrimitives;
     // Only this thread writes its counters: a plain add, no locked one.
     m_api.bytes.store(m_api.bytes.load(std::memory_order_relaxed) + draw.input.copiedBytes, std::memory_order_relaxed);
@@ -244,7 +226,7 @@ void DrawQueue::renderLoop() {
         DrawCall& draw = m_slots[index % kCapacity];
         const size_t bytes = draw.input.copiedBytes;
         const Held held = m_held[index % kCapacity];
-        m_clip.add(held.prepared ? m_renderer.draw(draw, *held.prepared) : m_renderer.draw(draw));
+        m_clip.add(m_renderer.draw(draw));
         if (held.input) releaseInput(draw);
         if (held.palettes) releasePalettes(draw);
         m_render.bytes.store(m_render.bytes.load(std::memory_order_relaxed) + bytes, std::memory_order_relaxed);

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "pipeline/draw_call.h"
-#include "pipeline/draw_front_end.h"
 #include "pipeline/renderer.h"
 
 namespace d3d8cpu::pipeline {
@@ -44,13 +43,6 @@ public:
     // and a full queue lets the API thread go on once it is half empty.
     static constexpr uint64_t kWakeBatch = 32;
     static constexpr uint32_t kBigDrawPrimitives = 64;
-    // The API thread runs a small draw's front end itself (DrawFrontEnd) when
-    // at least this many draws wait before it: the render thread is behind,
-    // and the two threads then share the work of a run of small draws. Either
-    // thread's front end gives the same bits, so the picture does not depend
-    // on which ran it.
-    static constexpr uint64_t kPrepareBehind = 2 * kWakeBatch;
-    static constexpr uint64_t kPrepareReadEvery = 16;  // draws between the API thread's looks at the render side
 
     explicit DrawQueue(const RendererOptions& options);
     ~DrawQueue();  // renders what is queued, then stops the render thread
@@ -110,20 +102,11 @@ private:
     // that the render thread does not walk the slot's sixteen streams and
     // eight stages (cache lines the API thread writes) to release nothing.
     struct alignas(64) Held {  // a line each: the API thread writes one while the render thread reads another
-        const PreparedDraw* prepared = nullptr;  // its front end, when the API thread ran it
         bool input = false;     // a stream or the indices hold a buffer
         bool palettes = false;  // a stage holds a palette copy
     };
     std::vector<Held> m_held;  // kCapacity entries when deferred
     std::vector<std::unique_ptr<uint8_t[]>> m_copies;  // beside each slot, made on first use
-    // Prepared front ends, taken in turn (fewer than the slots, so that their
-    // memory stays in the caches): entry e is free once draw m_preparedFor[e]
-    // - 1 is rendered; when the next is not, the draw is not prepared.
-    static constexpr size_t kPreparedEntries = 128;
-    std::vector<PreparedDraw> m_prepared;
-    std::vector<uint64_t> m_preparedFor;  // API thread: 1 + the draw index using each entry (0: none)
-    uint64_t m_nextPrepared = 0;          // API thread
-    DrawFrontEnd m_frontEnd;              // the API thread's
 
     // The hand-over's counters, each on its own cache line with what only its
     // thread writes: on this machine a cache line moving between the cores
