@@ -22,8 +22,11 @@ struct EdgeFunction {
     int32_t dx, dy;  // edge vector, 1/256 pixel
     int64_t c;
 
+    // floorDiv by kSubPixelScale as an arithmetic shift (C++20 defines >> of
+    // a negative value as the floor): g++ 12 emitted an idiv for floorDiv
+    // here, three per triangle in set-up and more per tile.
     int64_t pixelConstant(SampleOffset o) const {
-        return floorDiv(c + int64_t(dx) * o.y - int64_t(dy) * o.x, kSubPixelScale);
+        return (c + int64_t(dx) * o.y - int64_t(dy) * o.x) >> kSubPixelBits;
     }
 };
 
@@ -42,6 +45,9 @@ struct FixedRect {
     int32_t left, top, right, bottom;
 };
 
+// The largest bounds side of a triangle whose coverage set-up records.
+constexpr int32_t kSmallSide = 4;
+
 enum class PrimitiveKind : uint8_t { Triangle, Line, Rectangle };
 
 // q(px, py) = a + dadx * (px - x0) + dady * (py - y0).
@@ -54,6 +60,11 @@ struct PrimitiveSetup {
     // Attribute planes hold a/w, divided per pixel by the 1/w plane. False when
     // w is the same at every vertex (then the planes hold the values).
     bool perspective;
+    // Single-sample triangles whose bounds are at most kSmallSide pixels
+    // wide and high: the pixels of the bounds they cover, bit
+    // kSmallSide * row + column from the bounds' top-left (set-up has
+    // evaluated the edges there already). 0 for every other primitive.
+    uint16_t smallCoverage;
     uint32_t planes;  // index of the depth plane; 1/w and the attributes follow
     float x0, y0;     // the planes' reference point, pixels
     PixelRect bounds; // pixels that may be covered, already inside the scissor

@@ -11,6 +11,7 @@
 
 #include "pipeline/kernels/fused_fill.h"
 #include "pipeline/raster/batch_interpolator.h"
+#include "pipeline/raster/coverage_small_triangle.h"
 
 namespace d3d8cpu::pipeline::raster {
 namespace {
@@ -196,7 +197,9 @@ void TileRasterizer::quads(const PixelRect& r, const Coverage& coverage) {
 }
 
 void TileRasterizer::triangle(const PrimitiveSetup& p, const PixelRect& r) {
-    if (m_state.samples == 1) {
+    if (p.smallCoverage != 0) {
+        forEachSmallTriangleQuad(p, r, [this](int32_t qx, int32_t qy, uint32_t bits) { addQuadSingleSample(qx, qy, bits); });
+    } else if (m_state.samples == 1) {
         triangleSingleSample(p, r);
     } else {
         quads(r, TriangleCoverage(p, m_state));

@@ -54,6 +54,7 @@ bool triangleCoverage(const int32_t X[3], const int32_t Y[3], const RasterState&
 // built, binned and rasterised, by the rasteriser's own inside test (every
 // edge function >= 0 at a sample of a pixel of the bounds; a primitive that
 // covers nothing changes no pixel). Bigger bounds are left to the tiles.
+// Single-sample triangles up to kSmallSide use smallTriangleCoverage instead.
 bool coversNoSample(const PrimitiveSetup& p, const RasterState& state) {
     constexpr int32_t kMaxSide = 2;
     if (p.bounds.right - p.bounds.left > kMaxSide || p.bounds.bottom - p.bounds.top > kMaxSide) return false;
@@ -71,6 +72,38 @@ bool coversNoSample(const PrimitiveSetup& p, const RasterState& state) {
         }
     }
     return true;
+}
+
+// The pixels a single-sample triangle covers within bounds of at most
+// kSmallSide x kSmallSide (bit kSmallSide * row + column), by the
+// rasteriser's inside test: every edge function >= 0 at the sample. Four
+// columns in the lanes of an SSE2 vector, a row per step of dx. The value at
+// the bounds' corner is clamped as the tiles clamp a group origin's (the
+// offsets within the bounds are below 2^27 inside the guard band), so the
+// signs, and hence the bits, are the exact ones.
+uint16_t smallTriangleCoverage(const PrimitiveSetup& p, SampleOffset o) {
+    static_assert(kSmallSide == 4, "four columns to a vector");
+    constexpr int64_t kLimit = int64_t(1) << 30;
+    __m128i rows[kSmallSide] = {};
+    for (const EdgeFunction& e : p.edges) {
+        const int64_t corner = int64_t(e.dx) * p.bounds.top - int64_t(e.dy) * p.bounds.left + e.pixelConstant(o);
+        const int32_t f = int32_t(std::clamp(corner, -kLimit, kLimit));
+        __m128i row = _mm_set_epi32(f - 3 * e.dy, f - 2 * e.dy, f - e.dy, f);
+        const __m128i step = _mm_set1_epi32(e.dx);
+        for (__m128i& any : rows) {
+            any = _mm_or_si128(any, row);
+            row = _mm_add_epi32(row, step);
+        }
+    }
+    const uint32_t width = uint32_t(p.bounds.right - p.bounds.left);
+    const uint32_t height = uint32_t(p.bounds.bottom - p.bounds.top);
+    const uint32_t columns = (1u << width) - 1;
+    uint32_t mask = 0;
+    for (uint32_t r = 0; r < height; ++r) {
+        const uint32_t negative = uint32_t(_mm_movemask_ps(_mm_castsi128_ps(rows[r])));
+        mask |= (~negative & columns) << (kSmallSide * r);
+    }
+    return uint16_t(mask);
 }
 
 Gradient triangleGradient(double x[3], double y[3]) {
@@ -158,11 +191,27 @@ void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, 
         x[i] = fromFixed(X[i]);
         y[i] = fromFixed(Y[i]);
     }
-    // Not zeroed (a rep stos per triangle showed in the profile): kind here,
-    // edges and bounds by triangleCoverage, the rest by appendPlanes.
+    // Not zeroed (a rep stos per triangle showed in the profile): kind and
+    // small coverage here, edges and bounds by triangleCoverage, the rest by
+    // appendPlanes.
     PrimitiveSetup p;
     p.kind = PrimitiveKind::Triangle;
-    if (!triangleCoverage(X, Y, state, p) || coversNoSample(p, state)) return;
+    if (!triangleCoverage(X, Y, state, p)) return;
+    if (state.samples == 1 && p.bounds.right - p.bounds.left <= kSmallSide &&
+        p.bounds.bottom - p.bounds.top <= kSmallSide) {
+        // Most of a dense mesh's triangles: the tiles take these bits
+        // instead of evaluating the edges again. No bits drop the triangle
+        // within coversNoSample's 2x2 only, as before (the rasteriser tests
+        // number primitives by their set-up record); a bigger empty one
+        // takes the tiles' edge walk and finds nothing.
+        p.smallCoverage = smallTriangleCoverage(p, state.sampleOffsets[0]);
+        if (p.smallCoverage == 0 && p.bounds.right - p.bounds.left <= 2 && p.bounds.bottom - p.bounds.top <= 2) {
+            return;
+        }
+    } else {
+        p.smallCoverage = 0;
+        if (coversNoSample(p, state)) return;
+    }
     // Planes over the snapped positions, whose area is the edges' (non-zero).
     appendPlanes(v, triangleGradient(x, y), float(x[0]), float(y[0]), layout, state, nullptr, p, out);
     out.primitives.push_back(p);
