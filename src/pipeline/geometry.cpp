@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include <emmintrin.h>
+
 #include "pipeline/primitive/primitive_assembly.h"
 #include "pipeline/primitive/viewport_transform.h"
 #include "pipeline/vertex/tnl_setup.h"
@@ -36,10 +38,39 @@ uint64_t readableVertexEnd(const GeometryInput& input) {
     return end;
 }
 
+// The smallest and largest index. It runs on one thread before the vertex
+// stage can start (4.6 instructions an index as a scalar loop: 3.6 M of
+// the geometry scene's frame), so in SSE2 where the index type allows: the
+// unsigned values with the sign bit flipped compare as signed ones.
 template <class Index>
 void indexRange(const uint8_t* bytes, uint64_t count, uint32_t& lo, uint32_t& hi) {
     uint32_t a = 0xFFFFFFFFu, b = 0;
-    for (uint64_t i = 0; i < count; ++i) {
+    uint64_t i = 0;
+    constexpr unsigned kLanes = 16 / sizeof(Index);
+    if (count >= 2 * kLanes) {
+        const __m128i flip = sizeof(Index) == 2 ? _mm_set1_epi16(int16_t(0x8000)) : _mm_set1_epi32(int32_t(0x80000000u));
+        __m128i minimum = _mm_xor_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes)), flip);
+        __m128i maximum = minimum;
+        for (; i + kLanes <= count; i += kLanes) {
+            const __m128i v = _mm_xor_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i * sizeof(Index))), flip);
+            if constexpr (sizeof(Index) == 2) {
+                minimum = _mm_min_epi16(minimum, v);
+                maximum = _mm_max_epi16(maximum, v);
+            } else {
+                const __m128i less = _mm_cmplt_epi32(v, minimum), greater = _mm_cmpgt_epi32(v, maximum);
+                minimum = _mm_or_si128(_mm_and_si128(less, v), _mm_andnot_si128(less, minimum));
+                maximum = _mm_or_si128(_mm_and_si128(greater, v), _mm_andnot_si128(greater, maximum));
+            }
+        }
+        alignas(16) Index lows[kLanes], highs[kLanes];
+        _mm_store_si128(reinterpret_cast<__m128i*>(lows), _mm_xor_si128(minimum, flip));
+        _mm_store_si128(reinterpret_cast<__m128i*>(highs), _mm_xor_si128(maximum, flip));
+        for (unsigned k = 0; k < kLanes; ++k) {
+            a = std::min<uint32_t>(a, lows[k]);
+            b = std::max<uint32_t>(b, highs[k]);
+        }
+    }
+    for (; i < count; ++i) {
         Index v;
         std::memcpy(&v, bytes + i * sizeof(Index), sizeof(Index));
         a = std::min<uint32_t>(a, v);

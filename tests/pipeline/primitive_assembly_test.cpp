@@ -202,6 +202,39 @@ TEST(PrimitiveAssembly, Index0xFFFFIsAnOrdinaryIndex) {
     EXPECT_EQ(out.triangles.size(), 6u);
 }
 
+// The referenced range of long index lists (the scan runs eight or four
+// indices at a time): the extremes anywhere, also in the tail, with 16-bit
+// values above 0x7FFF and a 32-bit one above 0x7FFFFFFF.
+TEST(PrimitiveAssembly, ReferencedRangeOfLongIndexLists) {
+    std::vector<V> v(40000, V{0, 0, 0.5f, 0xFF00FF00});
+    for (size_t low : {size_t(0), size_t(5), size_t(50), size_t(110)}) {
+        std::vector<uint16_t> indices(111);
+        for (size_t i = 0; i < indices.size(); ++i) indices[i] = uint16_t(33000 + (i * 7) % 500);
+        indices[low] = 1000;
+        indices[low == 110 ? 0 : 110] = 33600;
+        DrawCall d = draw(v, PrimitiveType::TriangleList, 37);
+        d.input.indices = indicesOf(indices);
+        ScreenPrimitives out;
+        processGeometry(d, out);
+        EXPECT_EQ(out.vertexCount(), 33600u - 1000u + 1u) << low;
+    }
+    std::vector<uint32_t> wide(39);
+    for (size_t i = 0; i < wide.size(); ++i) wide[i] = uint32_t(10 + (i * 5) % 20);
+    wide[3 * 7 + 1] = 0x80000005u;  // outside the 64 vertices: that primitive is dropped
+    auto copy = std::make_shared<std::vector<uint8_t>>(wide.size() * 4);
+    std::memcpy(copy->data(), wide.data(), copy->size());
+    std::vector<V> few(64, V{0, 0, 0.5f, 0xFF00FF00});
+    DrawCall d = draw(few, PrimitiveType::TriangleList, 13);
+    d.input.indices.data = copy->data();
+    d.input.indices.count = wide.size();
+    d.input.indices.indexSize = 4;
+    d.input.indices.keepAlive = copy;
+    ScreenPrimitives out;
+    processGeometry(d, out);
+    // From the smallest index to the last readable vertex (the largest lies outside).
+    EXPECT_EQ(out.vertexCount(), 64u - 10u);
+}
+
 TEST(PrimitiveAssembly, IndicesOutsideTheStreamDropTheirPrimitives) {
     DrawCall d = draw(kStrip, PrimitiveType::TriangleList, 2);
     d.input.indices = indicesOf({0, 1, 2, 1, 3, 40});
