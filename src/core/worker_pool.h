@@ -1,8 +1,10 @@
 // A fixed set of worker threads that run one job at a time, all of them
-// together with the calling thread (participant 0), and sleep on a condition
-// variable between jobs. The renderer's tiles and geometry batches run on it.
+// together with the calling thread (participant 0); between jobs they spin
+// briefly, then sleep on a condition variable. The renderer's tiles and
+// geometry batches run on it.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -23,10 +25,12 @@ public:
 
     unsigned participants() const { return unsigned(m_threads.size()) + 1; }
 
-    // Calls job(context, participant) once for each participant in
-    // [0, participants()), the caller taking 0, and returns when all calls
-    // have returned. Jobs share work among themselves (e.g. an atomic
-    // counter); one job runs at a time, so run() is not reentrant.
+    // Calls job(context, 0) on the caller and job(context, p) on each worker
+    // p in [1, participants()) that wakes before the caller's call has
+    // returned (at most once each), and returns when every call has
+    // returned. So a job must share its work through an atomic counter (or
+    // the like): the caller alone may do all of it. One job runs at a time,
+    // so run() is not reentrant.
     void run(void (*job)(void* context, unsigned participant), void* context);
 
     template <class Job>
@@ -37,14 +41,21 @@ public:
 private:
     void workerLoop(unsigned participant);
 
-    std::mutex m_mutex;
+    std::mutex m_mutex;              // only for sleeping: the state below is atomic
     std::condition_variable m_wake;  // a new job, or shutdown
-    std::condition_variable m_done;  // the last worker finished the job
+    std::condition_variable m_done;  // a joined worker finished, the caller sleeping
+    // Written by run() before the new generation's release store, read by
+    // the workers that join it.
     void (*m_job)(void*, unsigned) = nullptr;
     void* m_context = nullptr;
-    uint64_t m_generation = 0;  // counts jobs; a worker runs each generation once
-    unsigned m_running = 0;     // workers still inside the current job
-    bool m_stop = false;
+    // The job's generation (bits 32-63, counting jobs), kClosed once the
+    // caller's own call has returned, and the number of workers that joined.
+    static constexpr uint64_t kClosed = uint64_t(1) << 31;
+    static constexpr uint64_t kJoinedMask = kClosed - 1;
+    std::atomic<uint64_t> m_state{0};
+    std::atomic<uint32_t> m_finished{0};  // joined workers whose call has returned
+    std::atomic<bool> m_callerWaiting{false};
+    std::atomic<bool> m_stop{false};
     std::vector<std::thread> m_threads;
 };
 

@@ -4,6 +4,7 @@
 #include "pipeline/geometry.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <limits>
 #include <utility>
@@ -192,8 +193,8 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     ClipSpaceVertices& vertices = scratch.vertices;
     vertices.resize(uint32_t(first), count, setup.components);
     vertices.screenSpace = setup.preTransformed;
-    // Big ranges in parts: vertex processing then projection, part p by
-    // participant p (parts start on kTnlRangeAlignment vertices).
+    // Big ranges in parts, one per participant: vertex processing then
+    // projection (parts start on kTnlRangeAlignment vertices).
     const unsigned parts = pool && count >= kPartedVertices ? pool->participants() : 1;
     const ViewportTransform viewport(draw.primitive.viewport);
     const unsigned floatsPerVertex = setup.layout.floatsPerVertex;
@@ -225,7 +226,7 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
     // and folds its part's clip codes: nothing of the vertex stage is left on
     // one thread but the index range scan.
     kept.take(size_t(count) * floatsPerVertex);
-    auto transform = [&](unsigned p) {
+    auto transformPart = [&](unsigned p) {
         fillSequence(sequence.size() * p / parts, sequence.size() * (p + 1) / parts);
         auto boundary = [&](unsigned q) {
             return q == parts ? count : uint32_t(uint64_t(count) * q / parts) & ~(kTnlRangeAlignment - 1);
@@ -237,6 +238,11 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
         if (clipStatus) foldClipCodes(begin, end, folds[p]);
     };
     if (parts > 1) {
+        // Parts from a counter: a worker that wakes late leaves its part to the others.
+        std::atomic<unsigned> nextPart{0};
+        auto transform = [&](unsigned) {
+            for (unsigned p; (p = nextPart.fetch_add(1, std::memory_order_relaxed)) < parts;) transformPart(p);
+        };
         pool->run(transform);
         for (unsigned p = 1; p < parts; ++p) {
             folds[0].unionCodes |= folds[p].unionCodes;

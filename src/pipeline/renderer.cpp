@@ -218,11 +218,15 @@ void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_
         rows(context, 0, count);
         return;
     }
+    // Bands from a counter: a worker that wakes late leaves its band to the others.
     const unsigned bands = m_pool->participants();
-    auto band = [&](unsigned b) {
-        const uint32_t first = uint32_t(uint64_t(count) * b / bands);
-        const uint32_t end = uint32_t(uint64_t(count) * (b + 1) / bands);
-        if (first < end) rows(context, first, end);
+    std::atomic<unsigned> nextBand{0};
+    auto band = [&](unsigned) {
+        for (unsigned b; (b = nextBand.fetch_add(1, std::memory_order_relaxed)) < bands;) {
+            const uint32_t first = uint32_t(uint64_t(count) * b / bands);
+            const uint32_t end = uint32_t(uint64_t(count) * (b + 1) / bands);
+            if (first < end) rows(context, first, end);
+        }
     };
     m_pool->run(band);
 }
@@ -231,9 +235,9 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};
 
-    // Big draws run their primitive stage, set-up and binning in parts, part
-    // p (a range of the draw's primitives) by participant p, from assembly to
-    // bins without waiting for the other parts.
+    // Big draws run their primitive stage, set-up and binning in parts (each
+    // a range of the draw's primitives, taken by one participant), from
+    // assembly to bins without waiting for the other parts.
     const bool parted = m_pool && draw.input.primitiveCount >= kPartedSetupPrimitives;
     DeferredAssembly deferred;
     processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
