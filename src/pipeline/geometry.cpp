@@ -23,7 +23,7 @@ namespace {
 
 // Referenced ranges of at least this many vertices are processed in parts
 // when a pool is given.
-constexpr uint32_t kPartedVertices = 4096;
+constexpr uint32_t kPartedVertices = 1024;
 
 // One past the last vertex every present element can be read for.
 uint64_t readableVertexEnd(const GeometryInput& input) {
