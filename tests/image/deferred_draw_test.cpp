@@ -20,6 +20,16 @@ namespace {
 
 constexpr UINT kWidth = 640, kHeight = 480;
 
+// Every draw adds its colour to the target (ONE + ONE), cleared to black:
+// a lost or repeated draw shows in the sum.
+void prepareAdditive(IDirect3DDevice8* device) {
+    prepare(device);
+    ASSERT_EQ(device->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE), D3D_OK);
+    ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+}
+
 TEST(DeferredDraws, DynamicBufferRewrittenWithDiscardAfterEachRow) {
     D3D8CPU_DEVICE(device);
     prepare(device.get());
@@ -93,11 +103,7 @@ TEST(DeferredDraws, ManagedTextureChangedBetweenDraws) {
 
 TEST(DeferredDraws, MoreDrawsThanTheQueueHoldsKeepTheirOrder) {
     D3D8CPU_DEVICE(device);
-    prepare(device.get());
-    ASSERT_EQ(device->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE), D3D_OK);
-    ASSERT_EQ(device->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE), D3D_OK);
-    ASSERT_EQ(device->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE), D3D_OK);
-    ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+    ASSERT_NO_FATAL_FAILURE(prepareAdditive(device.get()));
     // 600 additive draws over the same 4x4 pixels, each adding 1 to one
     // channel in turn: 200 in each channel unless a draw is lost.
     const D3DCOLOR steps[3] = {0xff000001, 0xff000100, 0xff010000};
@@ -114,11 +120,7 @@ TEST(DeferredDraws, MoreDrawsThanTheQueueHoldsKeepTheirOrder) {
 
 TEST(DeferredDraws, BigUserArraysBeyondTheQueueByteBudget) {
     D3D8CPU_DEVICE(device);
-    prepare(device.get());
-    ASSERT_EQ(device->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE), D3D_OK);
-    ASSERT_EQ(device->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE), D3D_OK);
-    ASSERT_EQ(device->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE), D3D_OK);
-    ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+    ASSERT_NO_FATAL_FAILURE(prepareAdditive(device.get()));
     // 200 draws of a 20,000-vertex list (400 KB each, 80 MB in all, beyond
     // DrawQueue::kByteBudget): one real triangle adding 1 to blue, the rest
     // degenerate.
@@ -142,11 +144,7 @@ TEST(DeferredDraws, BigUserArraysBeyondTheQueueByteBudget) {
 // 200 in each channel unless a copy was overwritten before its draw rendered.
 TEST(DeferredDraws, IndexedUserArraysInTheSlotAndInTheRing) {
     D3D8CPU_DEVICE(device);
-    prepare(device.get());
-    ASSERT_EQ(device->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE), D3D_OK);
-    ASSERT_EQ(device->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE), D3D_OK);
-    ASSERT_EQ(device->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE), D3D_OK);
-    ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+    ASSERT_NO_FATAL_FAILURE(prepareAdditive(device.get()));
     constexpr UINT kFirst = 3;  // MinVertexIndex: the indices address the array absolutely
     const D3DCOLOR steps[3] = {0xff000001, 0xff000100, 0xff010000};
     std::vector<TlVertex> vertices[3];
