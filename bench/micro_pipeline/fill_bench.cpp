@@ -17,6 +17,7 @@
 #include "pipeline/kernels/fused_fill.h"
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/pixel_shading.h"
+#include "pipeline/pixel_stages.h"
 #include "pipeline/raster/bins.h"
 #include "pipeline/raster/setup.h"
 #include "pipeline/raster/tile_rasterizer.h"
@@ -27,11 +28,6 @@ namespace {
 constexpr int32_t kWidth = 1024, kHeight = 768;
 
 enum class FillPath { Generic, Batches, FusedSse2, FusedAvx2, FusedAvx512 };
-
-struct PixelStages {
-    const PixelShading* shading;
-    const output::OutputStage* output;
-};
 
 std::shared_ptr<SampledTexture> noiseTexture() {
     constexpr uint32_t kSize = 64;
@@ -100,12 +96,7 @@ void fillBench(benchmark::State& st, FillPath path, bool blend, bool textured = 
     const PixelShading shading(d.pixel);
     const output::OutputStage output(d.output, path == FillPath::Generic);
     PixelStages stages{&shading, &output};
-    auto consume = [](void* c, PixelBatch& batch, SampleBatch& samples) {
-        const PixelStages& ps = *static_cast<const PixelStages*>(c);
-        ps.shading->shade(batch);
-        ps.output->process(batch, samples);
-    };
-    raster::TileRasterizer tiles(setup, interpolation, d.raster, raster::BatchSink{consume, &stages});
+    raster::TileRasterizer tiles(setup, interpolation, d.raster, pixelStagesSink(stages));
     raster::fillBatchDefaults(p.layout, false, tiles.batch());
     std::optional<kernels::FusedFill> fused;
     if (path != FillPath::Generic && path != FillPath::Batches) {

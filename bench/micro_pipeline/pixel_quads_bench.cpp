@@ -15,6 +15,7 @@
 #include "pipeline/kernels/fused_fill.h"
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/pixel_shading.h"
+#include "pipeline/pixel_stages.h"
 #include "pipeline/raster/bins.h"
 #include "pipeline/raster/setup.h"
 #include "pipeline/raster/tile_rasterizer.h"
@@ -106,16 +107,8 @@ void quadsBench(benchmark::State& st, bool fusedPath) {
     bins.build(setup, kWidth, kHeight, 1);
     const PixelShading shading(d.pixel);
     const output::OutputStage output(d.output, false);
-    struct Stages {
-        const PixelShading* shading;
-        const output::OutputStage* output;
-    } stages{&shading, &output};
-    auto consume = [](void* c, PixelBatch& batch, SampleBatch& samples) {
-        const Stages& ps = *static_cast<const Stages*>(c);
-        ps.shading->shade(batch);
-        ps.output->process(batch, samples);
-    };
-    raster::TileRasterizer tiles(setup, interpolation, d.raster, raster::BatchSink{consume, &stages});
+    PixelStages stages{&shading, &output};
+    raster::TileRasterizer tiles(setup, interpolation, d.raster, pixelStagesSink(stages));
     raster::fillBatchDefaults(p.layout, false, tiles.batch());
     std::optional<kernels::FusedFill> fused;
     if (fusedPath) {

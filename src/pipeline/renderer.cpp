@@ -20,6 +20,7 @@
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/coordinate_wrap.h"
 #include "pipeline/pixel/pixel_shading.h"
+#include "pipeline/pixel_stages.h"
 #include "pipeline/raster/setup.h"
 #include "pipeline/raster/tile_rasterizer.h"
 
@@ -71,17 +72,6 @@ private:
     bool m_built = false;
 };
 
-struct PixelStages {
-    const PixelShading* shading;
-    const output::OutputStage* output;
-};
-
-void shadeAndOutput(void* context, PixelBatch& batch, SampleBatch& samples) {
-    const PixelStages& stages = *static_cast<const PixelStages*>(context);
-    stages.shading->shade(batch);
-    stages.output->process(batch, samples);
-}
-
 }  // namespace
 
 // What every thread rendering the draw's tiles reads; nothing in it changes
@@ -121,7 +111,7 @@ struct Renderer::TileWork {
                 if (primitives.empty()) continue;
                 if (!rasterizers[p]) {
                     rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster,
-                                           raster::BatchSink{&shadeAndOutput, &stages});
+                                           pixelStagesSink(stages));
                     rasterizers[p]->deferBatchDefaults(layout, draw.raster.pointSprite);
                     if (fused) rasterizers[p]->setFusedFill(fused);
                 }

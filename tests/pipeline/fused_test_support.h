@@ -14,6 +14,7 @@
 #include "pipeline/draw_call.h"
 #include "pipeline/kernels/fused_fill.h"
 #include "pipeline/pixel/pixel_shading.h"
+#include "pipeline/pixel_stages.h"
 #include "raster_test_support.h"
 
 namespace d3d8cpu::pipeline::test {
@@ -95,16 +96,8 @@ inline void render(const ScreenPrimitives& primitives, const DrawCall& draw, Pat
 
     const PixelShading shading(draw.pixel);
     const output::OutputStage output(draw.output, true);
-    struct Stages {
-        const PixelShading* shading;
-        const output::OutputStage* output;
-    } stages{&shading, &output};
-    auto consume = [](void* c, PixelBatch& batch, SampleBatch& samples) {
-        const Stages& s = *static_cast<const Stages*>(c);
-        s.shading->shade(batch);
-        s.output->process(batch, samples);
-    };
-    raster::TileRasterizer tiles(setup, interpolation, draw.raster, raster::BatchSink{consume, &stages});
+    PixelStages stages{&shading, &output};
+    raster::TileRasterizer tiles(setup, interpolation, draw.raster, pixelStagesSink(stages));
     raster::fillBatchDefaults(primitives.layout, false, tiles.batch());
     std::optional<FusedFill> fused;
     if (chosen) {
@@ -172,6 +165,21 @@ inline void expectSameSurface(const RenderTargetView& generic, const RenderTarge
             if (a != b) {
                 ++mismatches;
                 ADD_FAILURE() << what << " " << x << "," << y << std::hex << ": generic 0x" << a << ", fused 0x" << b;
+            }
+        }
+    }
+}
+
+// REF against a fast path: every channel within tolerance (of 255); the
+// first five pixels further apart are reported.
+inline void expectNearReference(const RenderTargetView& reference, const RenderTargetView& fused, int tolerance) {
+    int far = 0;
+    for (int32_t y = 0; y < kHeight; ++y) {
+        for (int32_t x = 0; x < kWidth; ++x) {
+            const uint32_t a = pixelOf(reference, uint32_t(x), uint32_t(y));
+            const uint32_t b = pixelOf(fused, uint32_t(x), uint32_t(y));
+            if (!channelsNear(a, b, tolerance) && far++ < 5) {
+                ADD_FAILURE() << "REF " << x << "," << y << std::hex << ": 0x" << a << ", fused 0x" << b;
             }
         }
     }

@@ -132,16 +132,7 @@ void expectTexturedBits(const Key& key, const TextureKey& texture, bool perspect
     render(primitives, reference, Path::Generic);
     render(primitives, fused, path);
     expectSameSurface(batches.output.color, fused.output.color, "pixel");
-    int far = 0;
-    for (int32_t y = 0; y < kHeight; ++y) {
-        for (int32_t x = 0; x < kWidth; ++x) {
-            const uint32_t a = pixelOf(reference.output.color, uint32_t(x), uint32_t(y));
-            const uint32_t b = pixelOf(fused.output.color, uint32_t(x), uint32_t(y));
-            if (!channelsNear(a, b, 1) && far++ < 5) {
-                ADD_FAILURE() << "REF " << x << "," << y << std::hex << ": 0x" << a << ", fused 0x" << b;
-            }
-        }
-    }
+    expectNearReference(reference.output.color, fused.output.color, 1);
 }
 
 // The textured kernels exist in the AVX2 build only.

@@ -178,16 +178,7 @@ void expectQuadBits(const Key& key, const Depth& depth, const Sampling& sampling
     render(primitives, fused, Path::FusedAvx2);
     expectSameSurface(batches.output.color, fused.output.color, "pixel");
     if (depth.test) expectSameSurface(batches.output.depthStencil, fused.output.depthStencil, "depth");
-    int far = 0;
-    for (int32_t y = 0; y < kHeight; ++y) {
-        for (int32_t x = 0; x < kWidth; ++x) {
-            const uint32_t a = pixelOf(reference.output.color, uint32_t(x), uint32_t(y));
-            const uint32_t b = pixelOf(fused.output.color, uint32_t(x), uint32_t(y));
-            if (!channelsNear(a, b, 1) && far++ < 5) {
-                ADD_FAILURE() << "REF " << x << "," << y << std::hex << ": 0x" << a << ", fused 0x" << b;
-            }
-        }
-    }
+    expectNearReference(reference.output.color, fused.output.color, 1);
 }
 
 TEST(FusedQuads, GiveTheBatchPathsBitsForMipMappedTextures) {
