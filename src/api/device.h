@@ -25,12 +25,14 @@ namespace d3d8cpu::pipeline {
 struct DrawCall;
 class DrawQueue;
 struct OutputState;
+struct PixelRect;
 struct RasterState;
 }
 
 namespace d3d8cpu::api {
 
 class Direct3D8;
+class DrawMerge;
 class SampledTextureCache;
 struct FrozenGeometry;
 struct FrozenOutput;
@@ -279,6 +281,12 @@ private:
     // (DrawQueue::acquiredCopy), or null (the ring below).
     void freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy) const;
     void freezeGeometryState(FrozenGeometry& geometry) const;
+    // Each group as the next draw freezes it, converted again first where a
+    // Set* call (or a target, texture or view) changed it. currentPixel may
+    // flush: a MANAGED texture's upload waits for the queued draws.
+    const FrozenGeometry& currentGeometry() const;
+    const FrozenPixel& currentPixel() const;
+    const FrozenOutput& currentOutput() const;
     // The last frozen state groups (frozen_state.h), made on first use; and
     // what a Set* call calls with the groups (FrozenGroup bits) it may change,
     // so that the next draw converts them again.
@@ -328,6 +336,17 @@ private:
     // draw; shared_ptr so that this header needs no pipeline types)
     std::shared_ptr<pipeline::DrawQueue> m_renderer;
     mutable std::unique_ptr<FrozenState> m_frozen;
+    // The UP draws being merged into the acquired slot (draw_merge.h), made
+    // with the renderer; null on the REF device, which renders each draw as
+    // it comes (the oracle of the merge as of every fast path).
+    std::unique_ptr<DrawMerge> m_merge;
+    // The merge as one queued draw (flushRendering and every draw that
+    // does not merge commit it first).
+    void commitMergedDraw();
+    // Appends the draw to the merge when the state it freezes is the merged one's.
+    bool mergeDraw(const DrawRequest& request);
+    // What a draw does to its texture targets (their caches, dirty state).
+    void targetsRenderedInto(const pipeline::PixelRect& scissor, bool depthStencil);
     // Sampled views of the bound textures, reused from draw to draw.
     std::unique_ptr<SampledTextureCache> m_sampledTextures;
     // The UP draws' copies of the user arrays, taken round the ring and reused

@@ -204,14 +204,18 @@ std::shared_ptr<std::vector<uint8_t>>& Device::nextUserCopy() const {
     return buffer;
 }
 
-void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy) const {
+const FrozenGeometry& Device::currentGeometry() const {
     FrozenState& frozen = frozenState();
     if (frozen.changed & kFrozenGeometry) {
         freezeGeometryState(frozen.geometry);
         frozen.geometry.version = frozen.nextVersion();
         frozen.changed &= ~unsigned(kFrozenGeometry);
     }
-    const FrozenGeometry& g = frozen.geometry;
+    return frozen.geometry;
+}
+
+void Device::freezeGeometry(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy) const {
+    const FrozenGeometry& g = currentGeometry();
     const DeviceState& st = m_state;
     GeometryInput& in = draw.input;
     resetInput(in);

@@ -55,7 +55,7 @@ FrozenTarget frozenTarget(const Surface* surface) {
 
 }  // namespace
 
-bool Device::freezeOutput(pipeline::DrawCall& draw) const {
+const FrozenOutput& Device::currentOutput() const {
     FrozenState& frozen = frozenState();
     FrozenOutput& f = frozen.output;
     // The frozen group holds the targets' memory, so an equal address is the same memory.
@@ -70,6 +70,11 @@ bool Device::freezeOutput(pipeline::DrawCall& draw) const {
         f.version = frozen.nextVersion();
         frozen.changed &= ~unsigned(kFrozenOutput);
     }
+    return f;
+}
+
+bool Device::freezeOutput(pipeline::DrawCall& draw) const {
+    const FrozenOutput& f = currentOutput();
     if (!f.drawable) return false;
     if (draw.versions.output != f.version) {
         draw.output = f.output;

@@ -114,7 +114,7 @@ void passThroughWithoutTexture(pipeline::TextureOp& op, pipeline::StageArg (&arg
 
 }  // namespace
 
-void Device::freezePixel(pipeline::DrawCall& draw) const {
+const FrozenPixel& Device::currentPixel() const {
     FrozenState& frozen = frozenState();
     if (frozen.changed & kFrozenPixel) {
         ++frozen.pixelGeneration;
@@ -165,7 +165,11 @@ void Device::freezePixel(pipeline::DrawCall& draw) const {
         e.version = frozen.nextVersion();
     }
     frozen.pixel = unsigned(found);
-    const FrozenPixel& f = frozen.pixels[frozen.pixel];
+    return frozen.pixels[frozen.pixel];
+}
+
+void Device::freezePixel(pipeline::DrawCall& draw) const {
+    const FrozenPixel& f = currentPixel();
 
     if (draw.versions.pixel != f.version) {
         draw.pixel = f.pixel;

@@ -10,6 +10,7 @@
 #include "api/frozen_state.h"
 #include "api/device_threads.h"
 #include "api/direct3d8.h"
+#include "api/draw_merge.h"
 #include "api/sampled_texture_cache.h"
 #include "api/state_block.h"
 #include "api/surface.h"
@@ -30,6 +31,7 @@ Device::Device(Direct3D8& direct3d, const D3DDEVICE_CREATION_PARAMETERS& creatio
 Device::~Device() {
     // Unbinding may free objects the application has already released; they
     // unregister themselves while the device is still whole.
+    if (m_merge && m_merge->pending()) commitMergedDraw();
     m_renderer.reset();  // renders what is queued and stops the render thread
     m_recording.reset();
     m_stateBlocks.clear();

@@ -1,0 +1,104 @@
+// DrawMerge: the index triples of each merged draw, its vertices appended to
+// the slot's copy, and the merged draw's input written once at the end.
+#include "api/draw_merge.h"
+
+#include <cstring>
+
+#include "pipeline/scene/draw_queue.h"
+
+namespace d3d8cpu::api {
+
+namespace {
+
+size_t indexOffset(size_t vertexBytes) { return (vertexBytes + 15) & ~size_t(15); }
+
+}  // namespace
+
+bool DrawMerge::takes(const DrawRequest& request) {
+    const D3DPRIMITIVETYPE type = request.primitiveType;
+    return request.userVertices != nullptr && !request.indexed &&
+           (type == D3DPT_TRIANGLELIST || type == D3DPT_TRIANGLESTRIP || type == D3DPT_TRIANGLEFAN);
+}
+
+bool DrawMerge::canStart(const DrawRequest& request, const pipeline::DrawCall& draw, const uint8_t* slotCopy) {
+    const pipeline::GeometryInput& in = draw.input;
+    // In the slot's copy (not the ring) and drawn at all (the layout converted).
+    return takes(request) && slotCopy != nullptr && in.streams[0].data == slotCopy && in.copiedBytes == 0 &&
+           in.primitiveCount == request.primitiveCount && in.vertexCount == request.vertexCount;
+}
+
+void DrawMerge::start(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy, size_t extent) {
+    m_draw = &draw;
+    m_copy = slotCopy;
+    m_draws = 1;
+    m_stride = request.userStride;
+    m_vertices = request.vertexCount;
+    m_vertexBytes = draw.input.streams[0].size;
+    m_indexCount = 0;
+    // A vertex reaching past the stride overlaps the next one: appending
+    // at the stride would overwrite what the last one reads.
+    if (extent > m_stride || !addIndices(request.primitiveType, request.primitiveCount, 0)) m_draws = 0;
+}
+
+bool DrawMerge::addIndices(D3DPRIMITIVETYPE type, UINT primitives, uint32_t base) {
+    if (m_indexCount + uint64_t(primitives) * 3 > kMaxIndices || base + uint64_t(primitives) + 2 > 0x10000) return false;
+    uint16_t* out = m_indices.data() + m_indexCount;
+    auto triangle = [&out, base](uint32_t a, uint32_t b, uint32_t c) {
+        out[0] = uint16_t(base + a);
+        out[1] = uint16_t(base + b);
+        out[2] = uint16_t(base + c);
+        out += 3;
+    };
+    // As primitive assembly walks them (primitive_assembly.cpp).
+    for (uint32_t i = 0; i < primitives; ++i) {
+        if (type == D3DPT_TRIANGLELIST)
+            triangle(3 * i, 3 * i + 1, 3 * i + 2);
+        else if (type == D3DPT_TRIANGLEFAN)
+            triangle(i + 1, i + 2, 0);
+        else if (i & 1)
+            triangle(i, i + 2, i + 1);
+        else
+            triangle(i, i + 1, i + 2);
+    }
+    m_indexCount += primitives * 3;
+    return true;
+}
+
+bool DrawMerge::append(const DrawRequest& request, size_t extent) {
+    if (m_draws == 0 || !takes(request) || request.userStride != m_stride || extent > m_stride || extent == 0)
+        return false;
+    const size_t at = size_t(m_vertices) * m_stride;
+    const size_t bytes = size_t(request.vertexCount - 1) * m_stride + extent;
+    const uint64_t indices = m_indexCount + uint64_t(request.primitiveCount) * 3;
+    if (indexOffset(at + bytes) + indices * 2 > pipeline::DrawQueue::kSlotCopyBytes) return false;
+    const uint32_t before = m_indexCount;
+    if (!addIndices(request.primitiveType, request.primitiveCount, m_vertices)) {
+        m_indexCount = before;
+        return false;
+    }
+    std::memcpy(m_copy + at, request.userVertices, bytes);
+    m_vertices += request.vertexCount;
+    m_vertexBytes = at + bytes;
+    ++m_draws;
+    return true;
+}
+
+void DrawMerge::finish() {
+    pipeline::DrawCall& draw = *m_draw;
+    m_draw = nullptr;
+    if (m_draws < 2) return;
+    const size_t offset = indexOffset(m_vertexBytes);
+    std::memcpy(m_copy + offset, m_indices.data(), size_t(m_indexCount) * 2);
+    pipeline::GeometryInput& in = draw.input;
+    in.primitiveType = pipeline::PrimitiveType::TriangleList;
+    in.primitiveCount = m_indexCount / 3;
+    in.streams[0].size = m_vertexBytes;
+    in.firstVertex = 0;
+    in.vertexCount = m_vertices;
+    in.baseVertexIndex = 0;
+    in.indices.data = m_copy + offset;
+    in.indices.count = m_indexCount;
+    in.indices.indexSize = 2;
+}
+
+}  // namespace d3d8cpu::api
