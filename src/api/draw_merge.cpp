@@ -43,22 +43,23 @@ void DrawMerge::start(const DrawRequest& request, pipeline::DrawCall& draw, uint
 bool DrawMerge::addIndices(D3DPRIMITIVETYPE type, UINT primitives, uint32_t base) {
     if (m_indexCount + uint64_t(primitives) * 3 > kMaxIndices || base + uint64_t(primitives) + 2 > 0x10000) return false;
     uint16_t* out = m_indices.data() + m_indexCount;
-    auto triangle = [&out, base](uint32_t a, uint32_t b, uint32_t c) {
-        out[0] = uint16_t(base + a);
-        out[1] = uint16_t(base + b);
-        out[2] = uint16_t(base + c);
-        out += 3;
-    };
+    const auto b = uint16_t(base);
     // As primitive assembly walks them (primitive_assembly.cpp).
-    for (uint32_t i = 0; i < primitives; ++i) {
-        if (type == D3DPT_TRIANGLELIST)
-            triangle(3 * i, 3 * i + 1, 3 * i + 2);
-        else if (type == D3DPT_TRIANGLEFAN)
-            triangle(i + 1, i + 2, 0);
-        else if (i & 1)
-            triangle(i, i + 2, i + 1);
-        else
-            triangle(i, i + 1, i + 2);
+    if (type == D3DPT_TRIANGLESTRIP) {
+        for (uint16_t i = 0; i < primitives; ++i, out += 3) {
+            const bool odd = i & 1;
+            out[0] = uint16_t(b + i);
+            out[1] = uint16_t(b + i + 1 + odd);
+            out[2] = uint16_t(b + i + 2 - odd);
+        }
+    } else if (type == D3DPT_TRIANGLEFAN) {
+        for (uint16_t i = 0; i < primitives; ++i, out += 3) {
+            out[0] = uint16_t(b + i + 1);
+            out[1] = uint16_t(b + i + 2);
+            out[2] = b;
+        }
+    } else {
+        for (uint16_t i = 0; i < primitives * 3; ++i) out[i] = uint16_t(b + i);
     }
     m_indexCount += primitives * 3;
     return true;
@@ -71,11 +72,7 @@ bool DrawMerge::append(const DrawRequest& request, size_t extent) {
     const size_t bytes = size_t(request.vertexCount - 1) * m_stride + extent;
     const uint64_t indices = m_indexCount + uint64_t(request.primitiveCount) * 3;
     if (indexOffset(at + bytes) + indices * 2 > pipeline::DrawQueue::kSlotCopyBytes) return false;
-    const uint32_t before = m_indexCount;
-    if (!addIndices(request.primitiveType, request.primitiveCount, m_vertices)) {
-        m_indexCount = before;
-        return false;
-    }
+    if (!addIndices(request.primitiveType, request.primitiveCount, m_vertices)) return false;
     std::memcpy(m_copy + at, request.userVertices, bytes);
     m_vertices += request.vertexCount;
     m_vertexBytes = at + bytes;
