@@ -5,6 +5,7 @@
 // one queued draw first (draw_merge.h). flushRendering commits the merge,
 // waits for the queue and takes the draws' clip codes into the device's clip
 // status.
+#include "api/buffers.h"
 #include "api/device.h"
 #include "api/draw_merge.h"
 #include "api/frozen_state.h"
@@ -55,6 +56,17 @@ bool Device::mergeDraw(const DrawRequest& request) {
     if (draw.versions.output != output.version || draw.versions.geometry != geometry.version ||
         draw.versions.pixel != pixel.version)
         return false;
+    // DrawPrimitive: the same buffers at the same strides (SetStreamSource
+    // changes no state group; a buffer's memory is held by the draw, so an
+    // equal address is the same memory).
+    if (!request.userVertices) {
+        for (unsigned s = 0; s < kStreamCount; ++s) {
+            const StreamBinding& b = m_state.streams[s];
+            const pipeline::StreamInput& frozen = draw.input.streams[s];
+            const uint8_t* data = b.buffer ? b.buffer->memory()->data() : nullptr;
+            if (data != frozen.data || (data && b.stride != frozen.stride)) return false;
+        }
+    }
     if (!m_merge->append(request, geometry.stream0Extent)) return false;
     targetsRenderedInto(draw.raster.scissor, bool(draw.output.depthStencil));
     return true;

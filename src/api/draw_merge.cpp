@@ -16,32 +16,39 @@ size_t indexOffset(size_t vertexBytes) { return (vertexBytes + 15) & ~size_t(15)
 
 bool DrawMerge::takes(const DrawRequest& request) {
     const D3DPRIMITIVETYPE type = request.primitiveType;
-    return request.userVertices != nullptr && !request.indexed &&
-           (type == D3DPT_TRIANGLELIST || type == D3DPT_TRIANGLESTRIP || type == D3DPT_TRIANGLEFAN);
+    return !request.indexed && (type == D3DPT_TRIANGLELIST || type == D3DPT_TRIANGLESTRIP || type == D3DPT_TRIANGLEFAN);
 }
 
 bool DrawMerge::canStart(const DrawRequest& request, const pipeline::DrawCall& draw, const uint8_t* slotCopy) {
     const pipeline::GeometryInput& in = draw.input;
-    // In the slot's copy (not the ring) and drawn at all (the layout converted).
-    return takes(request) && slotCopy != nullptr && in.streams[0].data == slotCopy && in.copiedBytes == 0 &&
-           in.primitiveCount == request.primitiveCount && in.vertexCount == request.vertexCount;
+    // Small (a big draw gains nothing and would wait for the next call), drawn
+    // at all (the layout converted); a UP draw's vertices in the slot's copy (not the ring).
+    if (!takes(request) || slotCopy == nullptr || request.primitiveCount >= pipeline::DrawQueue::kBigDrawPrimitives ||
+        in.primitiveCount != request.primitiveCount)
+        return false;
+    if (!request.userVertices) return true;
+    return in.streams[0].data == slotCopy && in.copiedBytes == 0;
 }
 
 void DrawMerge::start(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy, size_t extent) {
     m_draw = &draw;
     m_copy = slotCopy;
     m_draws = 1;
+    m_fromBuffers = request.userVertices == nullptr;
+    m_firstVertex = request.firstVertex;
     m_stride = request.userStride;
     m_vertices = request.vertexCount;
-    m_vertexBytes = draw.input.streams[0].size;
+    m_vertexBytes = m_fromBuffers ? 0 : draw.input.streams[0].size;
     m_indexCount = 0;
     // A vertex reaching past the stride overlaps the next one: appending
     // at the stride would overwrite what the last one reads.
-    if (extent > m_stride || !addIndices(request.primitiveType, request.primitiveCount, 0)) m_draws = 0;
+    const bool overlapping = !m_fromBuffers && extent > m_stride;
+    if (overlapping || m_vertices > 0x10000 || !addIndices(request.primitiveType, request.primitiveCount, 0))
+        m_draws = 0;
 }
 
 bool DrawMerge::addIndices(D3DPRIMITIVETYPE type, UINT primitives, uint32_t base) {
-    if (m_indexCount + uint64_t(primitives) * 3 > kMaxIndices || base + uint64_t(primitives) + 2 > 0x10000) return false;
+    if (m_indexCount + uint64_t(primitives) * 3 > kMaxIndices) return false;
     uint16_t* out = m_indices.data() + m_indexCount;
     const auto b = uint16_t(base);
     // As primitive assembly walks them (primitive_assembly.cpp).
@@ -66,16 +73,25 @@ bool DrawMerge::addIndices(D3DPRIMITIVETYPE type, UINT primitives, uint32_t base
 }
 
 bool DrawMerge::append(const DrawRequest& request, size_t extent) {
-    if (m_draws == 0 || !takes(request) || request.userStride != m_stride || extent > m_stride || extent == 0)
-        return false;
-    const size_t at = size_t(m_vertices) * m_stride;
-    const size_t bytes = size_t(request.vertexCount - 1) * m_stride + extent;
+    if (m_draws == 0 || !takes(request) || m_fromBuffers != (request.userVertices == nullptr)) return false;
+    if (uint64_t(m_vertices) + request.vertexCount > 0x10000) return false;  // 16-bit indices
     const uint64_t indices = m_indexCount + uint64_t(request.primitiveCount) * 3;
-    if (indexOffset(at + bytes) + indices * 2 > pipeline::DrawQueue::kSlotCopyBytes) return false;
-    if (!addIndices(request.primitiveType, request.primitiveCount, m_vertices)) return false;
-    std::memcpy(m_copy + at, request.userVertices, bytes);
+    if (m_fromBuffers) {
+        if (request.firstVertex != uint64_t(m_firstVertex) + m_vertices ||
+            indices * 2 > pipeline::DrawQueue::kSlotCopyBytes ||
+            !addIndices(request.primitiveType, request.primitiveCount, m_vertices))
+            return false;
+    } else {
+        if (request.userStride != m_stride || extent > m_stride || extent == 0) return false;
+        const size_t at = size_t(m_vertices) * m_stride;
+        const size_t bytes = size_t(request.vertexCount - 1) * m_stride + extent;
+        if (indexOffset(at + bytes) + indices * 2 > pipeline::DrawQueue::kSlotCopyBytes ||
+            !addIndices(request.primitiveType, request.primitiveCount, m_vertices))
+            return false;
+        std::memcpy(m_copy + at, request.userVertices, bytes);
+        m_vertexBytes = at + bytes;
+    }
     m_vertices += request.vertexCount;
-    m_vertexBytes = at + bytes;
     ++m_draws;
     return true;
 }
@@ -84,15 +100,17 @@ void DrawMerge::finish() {
     pipeline::DrawCall& draw = *m_draw;
     m_draw = nullptr;
     if (m_draws < 2) return;
-    const size_t offset = indexOffset(m_vertexBytes);
+    const size_t offset = m_fromBuffers ? 0 : indexOffset(m_vertexBytes);
     std::memcpy(m_copy + offset, m_indices.data(), size_t(m_indexCount) * 2);
     pipeline::GeometryInput& in = draw.input;
     in.primitiveType = pipeline::PrimitiveType::TriangleList;
     in.primitiveCount = m_indexCount / 3;
-    in.streams[0].size = m_vertexBytes;
-    in.firstVertex = 0;
+    if (!m_fromBuffers) in.streams[0].size = m_vertexBytes;
+    // Vertex firstVertex + index: the first draw's StartVertex for the
+    // buffers, 0 in the copy.
+    in.firstVertex = m_fromBuffers ? m_firstVertex : 0;
+    in.baseVertexIndex = in.firstVertex;
     in.vertexCount = m_vertices;
-    in.baseVertexIndex = 0;
     in.indices.data = m_copy + offset;
     in.indices.count = m_indexCount;
     in.indices.indexSize = 2;

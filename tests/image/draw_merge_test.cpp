@@ -8,6 +8,7 @@
 // D3D8CPU_THREADS=1, 2 and 8 (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -118,6 +119,49 @@ png::Image render(const std::vector<Draw>& draws, unsigned run, bool apart, DWOR
     return image;
 }
 
+// The same draws with DrawPrimitive from one vertex buffer: each draw
+// starting where the last ended (they merge), or `gap` vertices after it
+// (they do not: the vertices between would join the clip codes).
+png::Image renderFromBuffer(const std::vector<Draw>& draws, unsigned run, bool apart, DWORD shade, DWORD cull,
+                            unsigned gap) {
+    support::TestDevice device(support::DeviceOptions{.width = 128, .height = 96});
+    EXPECT_TRUE(device);
+    if (!device) return {};
+    prepareBlended(device.get(), shade, cull);
+    std::vector<TexVertex> all;
+    std::vector<UINT> starts;
+    for (const Draw& d : draws) {
+        starts.push_back(UINT(all.size()));
+        all.insert(all.end(), d.vertices.begin(), d.vertices.end());
+        all.insert(all.end(), gap, TexVertex{64, 48, 0.5f, 1, 0xffffffff, 0, 0});
+    }
+    IDirect3DVertexBuffer8* vb = nullptr;
+    EXPECT_EQ(device->CreateVertexBuffer(UINT(all.size() * sizeof(TexVertex)), D3DUSAGE_WRITEONLY, kTexFvf,
+                                         D3DPOOL_MANAGED, &vb),
+              D3D_OK);
+    BYTE* bytes = nullptr;
+    EXPECT_EQ(vb->Lock(0, 0, &bytes, 0), D3D_OK);
+    std::copy(all.begin(), all.end(), reinterpret_cast<TexVertex*>(bytes));
+    EXPECT_EQ(vb->Unlock(), D3D_OK);
+    EXPECT_EQ(device->SetStreamSource(0, vb, sizeof(TexVertex)), D3D_OK);
+    IDirect3DTexture8* textures[2] = {makeTexture(device.get(), 0), makeTexture(device.get(), 0x11)};
+    for (size_t k = 0; k < draws.size(); ++k) {
+        if (k % run == 0) {
+            EXPECT_EQ(device->SetTexture(0, textures[(k / run) % 2]), D3D_OK);
+        }
+        if (apart) {
+            EXPECT_EQ(device->SetRenderState(D3DRS_TEXTUREFACTOR, DWORD(k)), D3D_OK);
+        }
+        EXPECT_EQ(device->DrawPrimitive(draws[k].type, starts[k], draws[k].primitives), D3D_OK);
+    }
+    png::Image image = support::renderTargetImage(device.get());
+    EXPECT_EQ(device->SetTexture(0, nullptr), D3D_OK);
+    EXPECT_EQ(device->SetStreamSource(0, nullptr, 0), D3D_OK);
+    for (IDirect3DTexture8* t : textures) t->Release();
+    vb->Release();
+    return image;
+}
+
 TEST(DrawMerge, MixedTriangleDrawsGiveThePicturesOfSeparateDraws) {
     const std::vector<Draw> draws = mixedDraws(400, 12345);
     struct Case {
@@ -135,6 +179,10 @@ TEST(DrawMerge, MixedTriangleDrawsGiveThePicturesOfSeparateDraws) {
         size_t differing = 0;
         for (size_t i = 0; i < merged.argb.size(); ++i) differing += merged.argb[i] != apart.argb[i];
         EXPECT_EQ(differing, 0u) << "shade " << c.shade << " cull " << c.cull << " run " << c.run;
+        for (unsigned gap : {0u, 3u}) {
+            const png::Image buffer = renderFromBuffer(draws, c.run, false, c.shade, c.cull, gap);
+            EXPECT_TRUE(buffer.argb == apart.argb) << "DrawPrimitive, gap " << gap << " run " << c.run;
+        }
         // The scene is not trivial: the draws cover much of the target.
         size_t background = 0;
         for (uint32_t p : merged.argb) background += p == 0xff203040u;
@@ -259,6 +307,87 @@ TEST(DrawMerge, ClipStatusFoldsEveryMergedVertex) {
         // Red (strip 0) reaches the middle of the target.
         EXPECT_EQ(pixel(device.get(), 40, 32), 0xff0000u);
     }
+}
+
+// DrawPrimitive calls merge only when each starts where the last ended:
+// the vertices between two draws (here far right of the frustum) are
+// processed by neither, so their codes stay out of the union.
+TEST(DrawMerge, ClipStatusOfDrawPrimitiveLeavesTheVerticesBetweenOut) {
+    D3D8CPU_DEVICE(device, support::DeviceOptions{.width = 64, .height = 64});
+    D3DMATRIX identity{};
+    identity._11 = identity._22 = identity._33 = identity._44 = 1.0f;
+    for (D3DTRANSFORMSTATETYPE t : {D3DTS_WORLD, D3DTS_VIEW, D3DTS_PROJECTION})
+        ASSERT_EQ(device->SetTransform(t, &identity), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_LIGHTING, FALSE), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE), D3D_OK);
+    ASSERT_EQ(device->SetVertexShader(D3DFVF_XYZ | D3DFVF_DIFFUSE), D3D_OK);
+    // Strips at 0 and 8 (above the top), 4..7 right of the frustum, 12..15
+    // contiguous after the second (left).
+    std::vector<XyzVertex> v(16, XyzVertex{5.0f, 0.0f, 0.5f, 0xffffffff});
+    for (int i = 0; i < 4; ++i) {
+        v[i] = {-0.5f + 0.25f * i, 1.5f, 0.5f, 0xffffffff};
+        v[8 + i] = {-0.5f + 0.25f * i, 2.0f, 0.5f, 0xffffffff};
+        v[12 + i] = {-3.0f, -0.5f + 0.25f * i, 0.5f, 0xffffffff};
+    }
+    IDirect3DVertexBuffer8* vb = nullptr;
+    ASSERT_EQ(device->CreateVertexBuffer(UINT(v.size() * sizeof(XyzVertex)), 0, 0, D3DPOOL_MANAGED, &vb), D3D_OK);
+    BYTE* bytes = nullptr;
+    ASSERT_EQ(vb->Lock(0, 0, &bytes, 0), D3D_OK);
+    std::copy(v.begin(), v.end(), reinterpret_cast<XyzVertex*>(bytes));
+    ASSERT_EQ(vb->Unlock(), D3D_OK);
+    ASSERT_EQ(device->SetStreamSource(0, vb, sizeof(XyzVertex)), D3D_OK);
+    const D3DCLIPSTATUS8 start = {0, 0xffffffffu};
+    ASSERT_EQ(device->SetClipStatus(&start), D3D_OK);
+    ASSERT_EQ(device->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2), D3D_OK);
+    ASSERT_EQ(device->DrawPrimitive(D3DPT_TRIANGLESTRIP, 8, 2), D3D_OK);
+    D3DCLIPSTATUS8 status{};
+    ASSERT_EQ(device->GetClipStatus(&status), D3D_OK);
+    EXPECT_EQ(status.ClipUnion, DWORD(D3DCS_TOP));
+    EXPECT_EQ(status.ClipIntersection, DWORD(D3DCS_TOP));
+    ASSERT_EQ(device->SetClipStatus(&start), D3D_OK);
+    ASSERT_EQ(device->DrawPrimitive(D3DPT_TRIANGLESTRIP, 8, 2), D3D_OK);
+    ASSERT_EQ(device->DrawPrimitive(D3DPT_TRIANGLESTRIP, 12, 2), D3D_OK);
+    ASSERT_EQ(device->GetClipStatus(&status), D3D_OK);
+    EXPECT_EQ(status.ClipUnion, DWORD(D3DCS_TOP | D3DCS_LEFT));
+    EXPECT_EQ(status.ClipIntersection, 0u);
+    ASSERT_EQ(device->SetStreamSource(0, nullptr, 0), D3D_OK);
+    vb->Release();
+}
+
+// SetStreamSource changes no frozen state: a DrawPrimitive after it, even
+// starting where the last ended, reads the new buffer.
+TEST(DrawMerge, DrawPrimitiveAfterSetStreamSourceReadsTheNewBuffer) {
+    D3D8CPU_DEVICE(device);
+    prepare(device.get());
+    ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0), D3D_OK);
+    auto buffer = [&](D3DCOLOR colour) {
+        std::vector<TlVertex> v;
+        for (int q = 0; q < 2; ++q) {
+            const float x0 = float(q * 8), x1 = x0 + 8;
+            for (TlVertex t : {TlVertex{x0, 0, 0.5f, 1, colour}, TlVertex{x1, 0, 0.5f, 1, colour},
+                               TlVertex{x0, 8, 0.5f, 1, colour}, TlVertex{x1, 8, 0.5f, 1, colour}})
+                v.push_back(t);
+        }
+        IDirect3DVertexBuffer8* vb = nullptr;
+        EXPECT_EQ(device->CreateVertexBuffer(UINT(v.size() * sizeof(TlVertex)), 0, kTlFvf, D3DPOOL_MANAGED, &vb),
+                  D3D_OK);
+        BYTE* bytes = nullptr;
+        EXPECT_EQ(vb->Lock(0, 0, &bytes, 0), D3D_OK);
+        std::copy(v.begin(), v.end(), reinterpret_cast<TlVertex*>(bytes));
+        EXPECT_EQ(vb->Unlock(), D3D_OK);
+        return vb;
+    };
+    IDirect3DVertexBuffer8* red = buffer(0xffff0000);
+    IDirect3DVertexBuffer8* green = buffer(0xff00ff00);
+    ASSERT_EQ(device->SetStreamSource(0, red, sizeof(TlVertex)), D3D_OK);
+    ASSERT_EQ(device->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2), D3D_OK);
+    ASSERT_EQ(device->SetStreamSource(0, green, sizeof(TlVertex)), D3D_OK);
+    ASSERT_EQ(device->DrawPrimitive(D3DPT_TRIANGLESTRIP, 4, 2), D3D_OK);
+    EXPECT_EQ(pixel(device.get(), 4, 4), 0xff0000u);
+    EXPECT_EQ(pixel(device.get(), 12, 4), 0x00ff00u);
+    ASSERT_EQ(device->SetStreamSource(0, nullptr, 0), D3D_OK);
+    red->Release();
+    green->Release();
 }
 
 // ---- what must render the merged draws first -------------------------------
