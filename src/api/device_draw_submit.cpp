@@ -33,9 +33,11 @@ HRESULT Device::submitDraw(const DrawRequest& request) {
     freezePixel(draw);
     const pipeline::PixelRect r = draw.raster.scissor;
     const bool depthStencil = bool(draw.output.depthStencil);
-    if (m_merge && DrawMerge::canStart(request, draw, copy)) {
+    const FrozenGeometry& geometry = frozenState().geometry;
+    const bool clipCodesFree = geometry.layout.preTransformed || !geometry.primitive.clipping;
+    if (m_merge && DrawMerge::canStart(request, draw, copy, clipCodesFree)) {
         // Committed by the first call that does not merge a draw into it.
-        m_merge->start(request, draw, copy, frozenState().geometry.stream0Extent);
+        m_merge->start(request, draw, copy, geometry.stream0Extent, clipCodesFree);
     } else {
         m_renderer->commit();
     }

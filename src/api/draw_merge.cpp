@@ -16,25 +16,29 @@ size_t indexOffset(size_t vertexBytes) { return (vertexBytes + 15) & ~size_t(15)
 
 bool DrawMerge::takes(const DrawRequest& request) {
     const D3DPRIMITIVETYPE type = request.primitiveType;
-    return !request.indexed && (type == D3DPT_TRIANGLELIST || type == D3DPT_TRIANGLESTRIP || type == D3DPT_TRIANGLEFAN);
+    return (!request.indexed || request.userIndices != nullptr) &&
+           (type == D3DPT_TRIANGLELIST || type == D3DPT_TRIANGLESTRIP || type == D3DPT_TRIANGLEFAN);
 }
 
-bool DrawMerge::canStart(const DrawRequest& request, const pipeline::DrawCall& draw, const uint8_t* slotCopy) {
+bool DrawMerge::canStart(const DrawRequest& request, const pipeline::DrawCall& draw, const uint8_t* slotCopy,
+                         bool clipCodesFree) {
     const pipeline::GeometryInput& in = draw.input;
     // Small (a big draw gains nothing and would wait for the next call), drawn
-    // at all (the layout converted); a UP draw's vertices in the slot's copy (not the ring).
+    // at all (the layout converted); a UP draw's arrays in the slot's copy (not the ring).
     if (!takes(request) || slotCopy == nullptr || request.primitiveCount >= pipeline::DrawQueue::kBigDrawPrimitives ||
-        in.primitiveCount != request.primitiveCount)
+        in.primitiveCount != request.primitiveCount || (request.indexed && !clipCodesFree))
         return false;
     if (!request.userVertices) return true;
     return in.streams[0].data == slotCopy && in.copiedBytes == 0;
 }
 
-void DrawMerge::start(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy, size_t extent) {
+void DrawMerge::start(const DrawRequest& request, pipeline::DrawCall& draw, uint8_t* slotCopy, size_t extent,
+                      bool clipCodesFree) {
     m_draw = &draw;
     m_copy = slotCopy;
     m_draws = 1;
     m_fromBuffers = request.userVertices == nullptr;
+    m_clipCodesFree = clipCodesFree;
     m_firstVertex = request.firstVertex;
     m_stride = request.userStride;
     m_vertices = request.vertexCount;
@@ -43,8 +47,46 @@ void DrawMerge::start(const DrawRequest& request, pipeline::DrawCall& draw, uint
     // A vertex reaching past the stride overlaps the next one: appending
     // at the stride would overwrite what the last one reads.
     const bool overlapping = !m_fromBuffers && extent > m_stride;
-    if (overlapping || m_vertices > 0x10000 || !addIndices(request.primitiveType, request.primitiveCount, 0))
-        m_draws = 0;
+    const bool indexed = request.indexed ? addUserIndices(request, 0)
+                                         : addIndices(request.primitiveType, request.primitiveCount, 0);
+    if (overlapping || m_vertices > 0x10000 || !indexed) m_draws = 0;
+}
+
+bool DrawMerge::addUserIndices(const DrawRequest& request, uint32_t base) {
+    const UINT primitives = request.primitiveCount;
+    if (m_indexCount + uint64_t(primitives) * 3 > kMaxIndices) return false;
+    const bool strip = request.primitiveType == D3DPT_TRIANGLESTRIP, fan = request.primitiveType == D3DPT_TRIANGLEFAN;
+    const uint32_t count = strip || fan ? primitives + 2 : primitives * 3;
+    const auto* bytes = static_cast<const uint8_t*>(request.userIndices);
+    const bool wide = request.userIndexFormat == D3DFMT_INDEX32;
+    // The sequence relative to the range (the copy holds MinVertexIndex ..
+    // + NumVertices, as freezeGeometry copies it).
+    std::array<uint16_t, kMaxIndices + 2> sequence;
+    for (uint32_t k = 0; k < count; ++k) {
+        uint32_t index = 0;
+        if (wide) {
+            std::memcpy(&index, bytes + 4 * size_t(k), 4);
+        } else {
+            uint16_t narrow;
+            std::memcpy(&narrow, bytes + 2 * size_t(k), 2);
+            index = narrow;
+        }
+        if (index < request.firstVertex || index - request.firstVertex >= request.vertexCount) return false;
+        sequence[k] = uint16_t(base + (index - request.firstVertex));
+    }
+    uint16_t* out = m_indices.data() + m_indexCount;
+    // As primitive assembly walks them (primitive_assembly.cpp).
+    for (uint32_t i = 0; i < primitives; ++i, out += 3) {
+        const bool odd = i & 1;
+        const uint32_t a = fan ? i + 1 : strip ? i : 3 * i;
+        const uint32_t b = fan ? i + 2 : strip ? i + 1 + odd : 3 * i + 1;
+        const uint32_t c = fan ? 0 : strip ? i + 2 - odd : 3 * i + 2;
+        out[0] = sequence[a];
+        out[1] = sequence[b];
+        out[2] = sequence[c];
+    }
+    m_indexCount += primitives * 3;
+    return true;
 }
 
 bool DrawMerge::addIndices(D3DPRIMITIVETYPE type, UINT primitives, uint32_t base) {
@@ -82,13 +124,19 @@ bool DrawMerge::append(const DrawRequest& request, size_t extent) {
             !addIndices(request.primitiveType, request.primitiveCount, m_vertices))
             return false;
     } else {
-        if (request.userStride != m_stride || extent > m_stride || extent == 0) return false;
+        if (request.userStride != m_stride || extent > m_stride || extent == 0 || request.vertexCount == 0 ||
+            (request.indexed && !m_clipCodesFree))
+            return false;
         const size_t at = size_t(m_vertices) * m_stride;
         const size_t bytes = size_t(request.vertexCount - 1) * m_stride + extent;
-        if (indexOffset(at + bytes) + indices * 2 > pipeline::DrawQueue::kSlotCopyBytes ||
-            !addIndices(request.primitiveType, request.primitiveCount, m_vertices))
+        if (indexOffset(at + bytes) + indices * 2 > pipeline::DrawQueue::kSlotCopyBytes) return false;
+        if (request.indexed ? !addUserIndices(request, m_vertices)
+                            : !addIndices(request.primitiveType, request.primitiveCount, m_vertices))
             return false;
-        std::memcpy(m_copy + at, request.userVertices, bytes);
+        // An indexed draw's range from MinVertexIndex on.
+        const auto* vertices = static_cast<const uint8_t*>(request.userVertices) +
+                               (request.indexed ? size_t(request.firstVertex) * m_stride : 0);
+        std::memcpy(m_copy + at, vertices, bytes);
         m_vertexBytes = at + bytes;
     }
     m_vertices += request.vertexCount;

@@ -162,6 +162,42 @@ png::Image renderFromBuffer(const std::vector<Draw>& draws, unsigned run, bool a
     return image;
 }
 
+// The same draws with DrawIndexedPrimitiveUP: each draw's vertices stored
+// backwards after two unused ones (MinVertexIndex 2), the indices leading
+// back to the original order. `badEvery`: every such draw's last index
+// points past its range (its last triangle is dropped, and it merges with nothing).
+png::Image renderIndexedUp(const std::vector<Draw>& draws, unsigned run, bool apart, DWORD shade, DWORD cull,
+                           unsigned badEvery) {
+    support::TestDevice device(support::DeviceOptions{.width = 128, .height = 96});
+    EXPECT_TRUE(device);
+    if (!device) return {};
+    prepareBlended(device.get(), shade, cull);
+    IDirect3DTexture8* textures[2] = {makeTexture(device.get(), 0), makeTexture(device.get(), 0x11)};
+    for (size_t k = 0; k < draws.size(); ++k) {
+        if (k % run == 0) {
+            EXPECT_EQ(device->SetTexture(0, textures[(k / run) % 2]), D3D_OK);
+        }
+        if (apart) {
+            EXPECT_EQ(device->SetRenderState(D3DRS_TEXTUREFACTOR, DWORD(k)), D3D_OK);
+        }
+        const Draw& d = draws[k];
+        const UINT n = UINT(d.vertices.size());
+        std::vector<TexVertex> stored(2, TexVertex{0, 0, 0.5f, 1, 0xffffffff, 0, 0});
+        stored.insert(stored.end(), d.vertices.rbegin(), d.vertices.rend());
+        stored.push_back(TexVertex{64, 0, 0.5f, 1, 0xffffffff, 0, 0});  // past the range
+        std::vector<WORD> indices;
+        for (UINT i = 0; i < n; ++i) indices.push_back(WORD(2 + n - 1 - i));
+        if (badEvery && k % badEvery == 0) indices.back() = WORD(2 + n);
+        EXPECT_EQ(device->DrawIndexedPrimitiveUP(d.type, 2, n, d.primitives, indices.data(), D3DFMT_INDEX16,
+                                                 stored.data(), sizeof(TexVertex)),
+                  D3D_OK);
+    }
+    png::Image image = support::renderTargetImage(device.get());
+    EXPECT_EQ(device->SetTexture(0, nullptr), D3D_OK);
+    for (IDirect3DTexture8* t : textures) t->Release();
+    return image;
+}
+
 TEST(DrawMerge, MixedTriangleDrawsGiveThePicturesOfSeparateDraws) {
     const std::vector<Draw> draws = mixedDraws(400, 12345);
     struct Case {
@@ -183,6 +219,12 @@ TEST(DrawMerge, MixedTriangleDrawsGiveThePicturesOfSeparateDraws) {
             const png::Image buffer = renderFromBuffer(draws, c.run, false, c.shade, c.cull, gap);
             EXPECT_TRUE(buffer.argb == apart.argb) << "DrawPrimitive, gap " << gap << " run " << c.run;
         }
+        const png::Image indexed = renderIndexedUp(draws, c.run, false, c.shade, c.cull, 0);
+        EXPECT_TRUE(indexed.argb == apart.argb) << "DrawIndexedPrimitiveUP, run " << c.run;
+        const png::Image bad = renderIndexedUp(draws, c.run, false, c.shade, c.cull, 7);
+        const png::Image badApart = renderIndexedUp(draws, c.run, true, c.shade, c.cull, 7);
+        EXPECT_TRUE(bad.argb == badApart.argb) << "DrawIndexedPrimitiveUP, indices past the range, run " << c.run;
+        EXPECT_FALSE(bad.argb == apart.argb) << "the dropped triangles show";
         // The scene is not trivial: the draws cover much of the target.
         size_t background = 0;
         for (uint32_t p : merged.argb) background += p == 0xff203040u;
@@ -352,6 +394,41 @@ TEST(DrawMerge, ClipStatusOfDrawPrimitiveLeavesTheVerticesBetweenOut) {
     EXPECT_EQ(status.ClipIntersection, 0u);
     ASSERT_EQ(device->SetStreamSource(0, nullptr, 0), D3D_OK);
     vb->Release();
+}
+
+// A DrawIndexedPrimitiveUP processes the vertices its indices reach, not
+// its whole range: with clip codes (untransformed, CLIPPING on) such draws
+// are not merged, or a vertex at the end of one range (here right of the
+// frustum, referenced by no index) would count.
+TEST(DrawMerge, ClipStatusOfIndexedUpDrawsLeavesUnreferencedVerticesOut) {
+    D3D8CPU_DEVICE(device, support::DeviceOptions{.width = 64, .height = 64});
+    D3DMATRIX identity{};
+    identity._11 = identity._22 = identity._33 = identity._44 = 1.0f;
+    for (D3DTRANSFORMSTATETYPE t : {D3DTS_WORLD, D3DTS_VIEW, D3DTS_PROJECTION})
+        ASSERT_EQ(device->SetTransform(t, &identity), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_LIGHTING, FALSE), D3D_OK);
+    ASSERT_EQ(device->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE), D3D_OK);
+    ASSERT_EQ(device->SetVertexShader(D3DFVF_XYZ | D3DFVF_DIFFUSE), D3D_OK);
+    ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff000000, 1.0f, 0), D3D_OK);
+    const XyzVertex v[5] = {{-0.5f, 1.5f, 0.5f, 0xffffffff},
+                            {0.5f, 1.5f, 0.5f, 0xffffffff},
+                            {-0.5f, 0.5f, 0.5f, 0xffff0000},
+                            {0.5f, 0.5f, 0.5f, 0xffff0000},
+                            {5.0f, 0.0f, 0.5f, 0xffffffff}};  // in the range, not indexed
+    const WORD indices[4] = {0, 1, 2, 3};
+    const D3DCLIPSTATUS8 start = {0, 0xffffffffu};
+    ASSERT_EQ(device->SetClipStatus(&start), D3D_OK);
+    for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(device->DrawIndexedPrimitiveUP(D3DPT_TRIANGLESTRIP, 0, 5, 2, indices, D3DFMT_INDEX16, v,
+                                                 sizeof(XyzVertex)),
+                  D3D_OK);
+    }
+    D3DCLIPSTATUS8 status{};
+    ASSERT_EQ(device->GetClipStatus(&status), D3D_OK);
+    EXPECT_EQ(status.ClipUnion, DWORD(D3DCS_TOP));
+    EXPECT_EQ(status.ClipIntersection, 0u);
+    // The quad's part inside (y 0.5 .. 1: rows 0..15), white to red: full red.
+    EXPECT_EQ(pixel(device.get(), 32, 12) & 0xff0000u, 0xff0000u);
 }
 
 // SetStreamSource changes no frozen state: a DrawPrimitive after it, even
