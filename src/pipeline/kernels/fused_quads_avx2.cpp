@@ -239,6 +239,18 @@ struct PixelQueue {
     unsigned count;
 };
 
+// An empty queue, its registers zeroed one by one (an aggregate
+// initialisation became a rep stos, slow to start, once per triangle).
+inline void initQueue(PixelQueue& queue) {
+    queue.x = _mm256_setzero_si256();
+    queue.y = _mm256_setzero_si256();
+    queue.fraction0 = _mm256_setzero_ps();
+    queue.fraction1 = _mm256_setzero_ps();
+    queue.plan0 = Plan{0, 0.0f};
+    queue.plan1 = Plan{0, 0.0f};
+    queue.count = 0;
+}
+
 // Per 8-bit lane mask, the lanes that are set, first to last, as 3-bit
 // indices in nibbles (lane k of the result takes nibble k).
 constexpr uint32_t compressIndices(unsigned mask) {
@@ -383,11 +395,6 @@ template <bool kPerspective>
 inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const FusedPlane (&uv)[2], QuadPair* pairs,
                       unsigned count, unsigned stage) {
     auto plansOf = [&](unsigned i) { return stage == 0 ? pairs[i].p0 : pairs[i].p1; };
-    if (!s.needsLod) {
-        const Plan p = makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear);
-        for (unsigned i = 0; i < count; ++i) plansOf(i)[0] = plansOf(i)[1] = p;
-        return;
-    }
     __m256 packed = _mm256_set1_ps(1.0f);  // lanes of absent pairs: computed, not read
     for (unsigned i = 0; i < count; ++i) {
         const Interpolation<kPerspective> attribute(t, pairs[i].x, pairs[i].y);
@@ -409,14 +416,31 @@ inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const 
     }
 }
 
+// The plans of the stages that take a level of detail; the others' plans
+// were set once per triangle (fixedPlans).
 template <bool kPerspective>
 inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
     const FusedQuadShading& q = *t.quads;
-    planStage<kPerspective>(t, q.stage[0], t.uv, pairs, count, 0);
-    if (q.secondStage) {
-        planStage<kPerspective>(t, q.stage[1], t.uv1, pairs, count, 1);
-    } else {
-        for (unsigned i = 0; i < count; ++i) pairs[i].p1[0] = pairs[i].p1[1] = Plan{0, 0.0f};
+    if (q.stage[0].needsLod) planStage<kPerspective>(t, q.stage[0], t.uv, pairs, count, 0);
+    if (q.secondStage && q.stage[1].needsLod) planStage<kPerspective>(t, q.stage[1], t.uv1, pairs, count, 1);
+}
+
+// The plans that do not depend on the quad (no level of detail; stage 1
+// absent), written into every pair once per triangle: written per group
+// of pairs, each plan's two fields were stored apart and read back as one,
+// a store-forwarding stall per pair.
+template <unsigned N>
+inline void fixedPlans(const FusedQuadShading& q, QuadPair (&pairs)[N]) {
+    auto fixed = [](const FusedStageTexture& s) { return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear); };
+    const Plan none{0, 0.0f};
+    const bool lod0 = q.stage[0].needsLod, lod1 = q.secondStage && q.stage[1].needsLod;
+    const Plan p0 = lod0 ? none : fixed(q.stage[0]);
+    const Plan p1 = lod1 || !q.secondStage ? none : fixed(q.stage[1]);
+    for (QuadPair& pair : pairs) {
+        pair.p0[0] = p0;
+        pair.p0[1] = p0;
+        pair.p1[0] = p1;
+        pair.p1[1] = p1;
     }
 }
 
@@ -456,10 +480,11 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
-    PixelQueue queue{_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_ps(), _mm256_setzero_ps(),
-                     Plan{0, 0.0f}, Plan{0, 0.0f}, 0};
+    PixelQueue queue;
+    initQueue(queue);
     constexpr unsigned kPairs = 4;  // measured: 8 was slower (more state live)
     QuadPair pairs[kPairs];
+    fixedPlans(*t.quads, pairs);
     unsigned pairCount = 0;
     auto drain = [&] {
         planPairs<kPerspective>(t, pairs, pairCount);
