@@ -328,7 +328,15 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
     f.m_offset = draw.raster.sampleOffsets[0];
     f.m_quadShading.alphaTarget = hasAlpha;
     f.m_quadShading.blend = f.m_key.blend;
-    if (quads) f.m_quadKernels = fusedQuadKernelsAvx2(f.m_key.depth);
+    if (quads) {
+        f.m_quadKernels = fusedQuadKernelsAvx2(f.m_key.depth);
+        // A texture alpha nothing reads is sampled as opaque (alpha 255, not
+        // filtered): stage 1's (ALPHAOP DISABLE), and stage 0's unless the
+        // alpha is the texture's and the blend or an alpha target reads it.
+        const bool alphaRead = f.m_target.texture.textureAlpha && (f.m_key.blend != FusedBlend::Off || hasAlpha);
+        if (!alphaRead) f.m_quadShading.stage[0].opaque = true;
+        f.m_quadShading.stage[1].opaque = true;
+    }
     // Textured: the AVX2 build or nothing (see fused_fill_impl.h).
     f.m_isa = !untextured                       ? FusedIsa::Avx2
               : cpuSupports(FusedIsa::Avx512) ? FusedIsa::Avx512

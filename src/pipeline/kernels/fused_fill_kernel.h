@@ -93,7 +93,7 @@ struct FusedStageTexture {
     bool magLinear, minLinear;
     uint8_t mipFilter;  // 0 NONE, 1 POINT, 2 LINEAR
     bool clamp;         // both axes CLAMP (else both WRAP, power-of-two sizes)
-    bool opaque;        // X8R8G8B8: alpha reads 255
+    bool opaque;        // X8R8G8B8, or no one reads the stage's texture alpha: alpha reads 255
 };
 
 // What the quad kernels shade: stage 0 MODULATE(TEXTURE, DIFFUSE) (alpha as

@@ -191,7 +191,8 @@ __attribute__((always_inline)) inline void filterPacked(const FusedStageTexture&
     if (p.blend()) {
         __m256 d[4];
         fast::filter8<kClamp, kClamp, kOpaque>(s.levels[p.level1()], p.linear(), u, v, d);
-        for (unsigned k = 0; k < 4; ++k) c[k] = fast::lerp8(c[k], d[k], fraction);
+        // Opaque: both levels' alphas are 255 (see filter8), and so is their blend.
+        for (unsigned k = 0; k < (kOpaque ? 3u : 4u); ++k) c[k] = fast::lerp8(c[k], d[k], fraction);
     }
     const __m256 scale = _mm256_set1_ps(1.0f / 255.0f);
     for (unsigned k = 0; k < 4; ++k) c[k] = _mm256_mul_ps(c[k], scale);

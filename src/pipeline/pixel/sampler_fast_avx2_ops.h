@@ -81,7 +81,12 @@ __attribute__((always_inline)) inline void filter8(const Level& l, bool linear, 
     fetch8<Opaque>(l, x1, y0, t10);
     fetch8<Opaque>(l, x0, y1, t01);
     fetch8<Opaque>(l, x1, y1, t11);
-    for (unsigned k = 0; k < 4; ++k) c[k] = lerp8(lerp8(t00[k], t10[k], tx), lerp8(t01[k], t11[k], tx), ty);
+    // Opaque: alpha is 255 at every texel, and so is its blend (the weights
+    // are finite, in [0, 1]): not computed.
+    for (unsigned k = 0; k < (Opaque ? 3u : 4u); ++k) {
+        c[k] = lerp8(lerp8(t00[k], t10[k], tx), lerp8(t01[k], t11[k], tx), ty);
+    }
+    if constexpr (Opaque) c[3] = t00[3];
 }
 
 }  // namespace
