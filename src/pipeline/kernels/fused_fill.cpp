@@ -11,6 +11,7 @@
 
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/texture_sampler.h"
+#include "pipeline/raster/coverage_small_triangle.h"
 
 namespace d3d8cpu::pipeline::kernels {
 namespace {
@@ -429,8 +430,20 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     if (!byRows && !m_quadKernels.affine) return false;
     FusedTriangle t;
     t.edgeCount = 0;
+    t.coverage = 0;
+    if (!byRows && p.smallCoverage != 0) {
+        // Set-up's coverage bits (rectangles of such bounds never take the
+        // row kernels): the edges are not evaluated again.
+        const int32_t x0 = r.left & ~1, y0 = r.top & ~1;
+        raster::forEachSmallTriangleQuad(p, r, [&](int32_t qx, int32_t qy, uint32_t bits) {
+            const int32_t at = 8 * (qy - y0) + (qx - x0);
+            t.coverage |= uint64_t(bits & 3u) << at | uint64_t(bits >> 2) << (at + 8);
+        });
+        if (t.coverage == 0) return true;
+    }
     const int64_t width1 = r.right - 1 - r.left, height1 = r.bottom - 1 - r.top;
     for (const raster::EdgeFunction& e : p.edges) {
+        if (t.coverage != 0) break;
         // pixelConstant: the floor of the division by kSubPixelScale (256) is
         // the arithmetic shift.
         static_assert(raster::kSubPixelScale == 256);

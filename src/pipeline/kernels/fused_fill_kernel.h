@@ -42,6 +42,10 @@ struct FusedTriangle {
     int64_t edgeC[3];
     int32_t edgeDx[3], edgeDy[3];
     uint32_t edgeCount;
+    // The quad kernels only: the covered pixels set-up recorded for a small
+    // triangle (PrimitiveSetup::smallCoverage) inside the rectangle, bit
+    // 8 * (y - (top & ~1)) + x - (left & ~1); 0 where the edges decide.
+    uint64_t coverage;
 
     int32_t left, top, right, bottom;  // right and bottom exclusive
     float x0, y0;                      // the planes' reference point

@@ -480,6 +480,9 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const __m256i laneY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
+    // Set-up's coverage bits instead of the edges (FusedTriangle::coverage).
+    const bool small = t.coverage != 0;
+    const __m256i laneBit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
     PixelQueue queue;
     initQueue(queue);
@@ -547,13 +550,24 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
             const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(qx), laneX);
             const __m256i inRect =
                 _mm256_and_si256(rows, _mm256_and_si256(_mm256_cmpgt_epi32(x, left), _mm256_cmpgt_epi32(right, x)));
-            __m256i outside = _mm256_setzero_si256();
-            for (uint32_t e = 0; e < 3; ++e) {
-                outside = _mm256_or_si256(outside, edge[e]);
-                edge[e] = _mm256_sub_epi32(edge[e], columnStep[e]);
+            __m256i pass;
+            if (small) {
+                // Rows qy, qy + 1 and columns qx to qx + 3 of the bits, as
+                // lanes TL, TR, BL, BR of two quads (inside the rectangle).
+                const int32_t at = 8 * (qy - y0) + (qx - x0);
+                const uint32_t upper = uint32_t(t.coverage >> at) & 0xFu, lower = uint32_t(t.coverage >> (at + 8)) & 0xFu;
+                const uint32_t lanes = (upper & 3u) | (lower & 3u) << 2 | (upper >> 2) << 4 | (lower >> 2) << 6;
+                if (lanes == 0) continue;
+                pass = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int32_t(lanes)), laneBit), laneBit);
+            } else {
+                __m256i outside = _mm256_setzero_si256();
+                for (uint32_t e = 0; e < 3; ++e) {
+                    outside = _mm256_or_si256(outside, edge[e]);
+                    edge[e] = _mm256_sub_epi32(edge[e], columnStep[e]);
+                }
+                pass = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), inRect);
+                if (_mm256_testz_si256(pass, pass)) continue;
             }
-            __m256i pass = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), inRect);
-            if (_mm256_testz_si256(pass, pass)) continue;
 
             if constexpr (D != FusedDepth::None) {
                 const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
