@@ -227,6 +227,15 @@ inline __m256i shade(const FusedQuadShading& q, const __m256 (&c)[4], __m256i ol
     return pixel;
 }
 
+// shade without a blend into an X8R8G8B8 target: the colour saturated and
+// encoded, alpha 255.
+inline __m256i shadeOpaque(const __m256 (&c)[4]) {
+    __m256i pixel = _mm256_set1_epi32(int32_t(0xFF000000u));
+    pixel = _mm256_or_si256(pixel, _mm256_slli_epi32(encode8(sat8(c[0])), 16));
+    pixel = _mm256_or_si256(pixel, _mm256_slli_epi32(encode8(sat8(c[1])), 8));
+    return _mm256_or_si256(pixel, encode8(sat8(c[2])));
+}
+
 template <FusedDepth D>
 constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
 
@@ -299,8 +308,13 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
     // alphas the alpha operation reads (saturated by the output).
     for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
-    const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
-    c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
+    // Alpha only where the output reads it (a blend, an alpha target).
+    const bool alphaOut = q.blend != FusedBlend::Off || q.alphaTarget;
+    c[3] = one;
+    if (alphaOut) {
+        const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
+        c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
+    }
     if (q.secondStage) {
         sample(q.stage[1], queue.plan1, fraction1, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
         for (unsigned ch = 0; ch < 3; ++ch) {
@@ -331,7 +345,7 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     }
     alignas(32) uint32_t pixels[8];
     alignas(32) int32_t at[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(pixels), shade(q, c, old));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(pixels), alphaOut ? shade(q, c, old) : shadeOpaque(c));
     _mm256_store_si256(reinterpret_cast<__m256i*>(at), offsets);
     for (unsigned k = 0; k < n; ++k) std::memcpy(target.color + uint32_t(at[k]), &pixels[k], 4);
 }
