@@ -11,7 +11,6 @@
 
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/texture_sampler.h"
-#include "pipeline/raster/coverage_small_triangle.h"
 
 namespace d3d8cpu::pipeline::kernels {
 namespace {
@@ -253,6 +252,27 @@ bool quadShading(const PixelState& pixel, FusedQuadShading& q, FusedTexture& alp
     return true;
 }
 
+// Set-up's coverage bits of p (PrimitiveSetup::smallCoverage) inside r, as
+// FusedTriangle::coverage: first in rows of 8 bits from the even corner of
+// p's bounds (as forEachSmallTriangleQuad), then moved to r's.
+uint64_t smallPixels(const raster::PrimitiveSetup& p, const PixelRect& r) {
+    using raster::kSmallSide;
+    const int32_t ax = p.bounds.left & ~1, ay = p.bounds.top & ~1;
+    const int32_t ox = p.bounds.left - ax, oy = p.bounds.top - ay;
+    constexpr uint32_t kRow = (1u << kSmallSide) - 1;
+    uint64_t pixels = 0;
+    for (int32_t row = 0; row < kSmallSide; ++row) {
+        pixels |= uint64_t((p.smallCoverage >> (kSmallSide * row)) & kRow) << (8 * (row + oy) + ox);
+    }
+    if (r.left != p.bounds.left || r.top != p.bounds.top || r.right != p.bounds.right || r.bottom != p.bounds.bottom) {
+        // A tile's share of the bounds: columns [left, right) of rows [top, bottom).
+        const uint64_t columns = ((1u << (r.right - ax)) - 1) & ~((1u << (r.left - ax)) - 1);
+        const uint64_t rows = ((uint64_t(1) << (8 * (r.bottom - ay))) - 1) & ~((uint64_t(1) << (8 * (r.top - ay))) - 1);
+        pixels &= columns * 0x0101010101010101u & rows;
+    }
+    return pixels >> (8 * ((r.top & ~1) - ay) + ((r.left & ~1) - ax));
+}
+
 }  // namespace
 
 bool cpuSupports(FusedIsa isa) {
@@ -434,11 +454,7 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     if (!byRows && p.smallCoverage != 0) {
         // Set-up's coverage bits (rectangles of such bounds never take the
         // row kernels): the edges are not evaluated again.
-        const int32_t x0 = r.left & ~1, y0 = r.top & ~1;
-        raster::forEachSmallTriangleQuad(p, r, [&](int32_t qx, int32_t qy, uint32_t bits) {
-            const int32_t at = 8 * (qy - y0) + (qx - x0);
-            t.coverage |= uint64_t(bits & 3u) << at | uint64_t(bits >> 2) << (at + 8);
-        });
+        t.coverage = smallPixels(p, r);
         if (t.coverage == 0) return true;
     }
     const int64_t width1 = r.right - 1 - r.left, height1 = r.bottom - 1 - r.top;
