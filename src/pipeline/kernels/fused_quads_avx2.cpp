@@ -198,7 +198,10 @@ __attribute__((always_inline)) inline void filterPacked(const FusedStageTexture&
     for (unsigned k = 0; k < 4; ++k) c[k] = _mm256_mul_ps(c[k], scale);
 }
 
-inline void sample(const FusedStageTexture& s, Plan p, __m256 fraction, __m256 u, __m256 v, __m256* c) {
+// Always inlined: as a call its four results went through memory (textured
+// -1.2 %, multitex_fog -2.3 % instructions inlined).
+__attribute__((always_inline)) inline void sample(const FusedStageTexture& s, Plan p, __m256 fraction, __m256 u,
+                                                  __m256 v, __m256* c) {
     if (s.clamp) {
         s.opaque ? filterPacked<true, true>(s, p, fraction, u, v, c) : filterPacked<true, false>(s, p, fraction, u, v, c);
     } else {
