@@ -252,6 +252,27 @@ bool quadShading(const PixelState& pixel, FusedQuadShading& q, FusedTexture& alp
     return true;
 }
 
+// Set-up's coverage bits of p (PrimitiveSetup::smallCoverage) inside r, as
+// FusedTriangle::coverage: first in rows of 8 bits from the even corner of
+// p's bounds (as forEachSmallTriangleQuad), then moved to r's.
+uint64_t smallPixels(const raster::PrimitiveSetup& p, const PixelRect& r) {
+    using raster::kSmallSide;
+    const int32_t ax = p.bounds.left & ~1, ay = p.bounds.top & ~1;
+    const int32_t ox = p.bounds.left - ax, oy = p.bounds.top - ay;
+    constexpr uint32_t kRow = (1u << kSmallSide) - 1;
+    uint64_t pixels = 0;
+    for (int32_t row = 0; row < kSmallSide; ++row) {
+        pixels |= uint64_t((p.smallCoverage >> (kSmallSide * row)) & kRow) << (8 * (row + oy) + ox);
+    }
+    if (r.left != p.bounds.left || r.top != p.bounds.top || r.right != p.bounds.right || r.bottom != p.bounds.bottom) {
+        // A tile's share of the bounds: columns [left, right) of rows [top, bottom).
+        const uint64_t columns = ((1u << (r.right - ax)) - 1) & ~((1u << (r.left - ax)) - 1);
+        const uint64_t rows = ((uint64_t(1) << (8 * (r.bottom - ay))) - 1) & ~((uint64_t(1) << (8 * (r.top - ay))) - 1);
+        pixels &= columns * 0x0101010101010101u & rows;
+    }
+    return pixels >> (8 * ((r.top & ~1) - ay) + ((r.left & ~1) - ax));
+}
+
 }  // namespace
 
 bool cpuSupports(FusedIsa isa) {
@@ -328,7 +349,15 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
     f.m_offset = draw.raster.sampleOffsets[0];
     f.m_quadShading.alphaTarget = hasAlpha;
     f.m_quadShading.blend = f.m_key.blend;
-    if (quads) f.m_quadKernels = fusedQuadKernelsAvx2(f.m_key.depth);
+    if (quads) {
+        f.m_quadKernels = fusedQuadKernelsAvx2(f.m_key.depth);
+        // A texture alpha nothing reads is sampled as opaque (alpha 255, not
+        // filtered): stage 1's (ALPHAOP DISABLE), and stage 0's unless the
+        // alpha is the texture's and the blend or an alpha target reads it.
+        const bool alphaRead = f.m_target.texture.textureAlpha && (f.m_key.blend != FusedBlend::Off || hasAlpha);
+        if (!alphaRead) f.m_quadShading.stage[0].opaque = true;
+        f.m_quadShading.stage[1].opaque = true;
+    }
     // Textured: the AVX2 build or nothing (see fused_fill_impl.h).
     f.m_isa = !untextured                       ? FusedIsa::Avx2
               : cpuSupports(FusedIsa::Avx512) ? FusedIsa::Avx512
@@ -421,8 +450,16 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     if (!byRows && !m_quadKernels.affine) return false;
     FusedTriangle t;
     t.edgeCount = 0;
+    t.coverage = 0;
+    if (!byRows && p.smallCoverage != 0) {
+        // Set-up's coverage bits (rectangles of such bounds never take the
+        // row kernels): the edges are not evaluated again.
+        t.coverage = smallPixels(p, r);
+        if (t.coverage == 0) return true;
+    }
     const int64_t width1 = r.right - 1 - r.left, height1 = r.bottom - 1 - r.top;
     for (const raster::EdgeFunction& e : p.edges) {
+        if (t.coverage != 0) break;
         // pixelConstant: the floor of the division by kSubPixelScale (256) is
         // the arithmetic shift.
         static_assert(raster::kSubPixelScale == 256);

@@ -42,6 +42,10 @@ struct FusedTriangle {
     int64_t edgeC[3];
     int32_t edgeDx[3], edgeDy[3];
     uint32_t edgeCount;
+    // The quad kernels only: the covered pixels set-up recorded for a small
+    // triangle (PrimitiveSetup::smallCoverage) inside the rectangle, bit
+    // 8 * (y - (top & ~1)) + x - (left & ~1); 0 where the edges decide.
+    uint64_t coverage;
 
     int32_t left, top, right, bottom;  // right and bottom exclusive
     float x0, y0;                      // the planes' reference point
@@ -93,7 +97,7 @@ struct FusedStageTexture {
     bool magLinear, minLinear;
     uint8_t mipFilter;  // 0 NONE, 1 POINT, 2 LINEAR
     bool clamp;         // both axes CLAMP (else both WRAP, power-of-two sizes)
-    bool opaque;        // X8R8G8B8: alpha reads 255
+    bool opaque;        // X8R8G8B8, or no one reads the stage's texture alpha: alpha reads 255
 };
 
 // What the quad kernels shade: stage 0 MODULATE(TEXTURE, DIFFUSE) (alpha as

@@ -191,13 +191,17 @@ __attribute__((always_inline)) inline void filterPacked(const FusedStageTexture&
     if (p.blend()) {
         __m256 d[4];
         fast::filter8<kClamp, kClamp, kOpaque>(s.levels[p.level1()], p.linear(), u, v, d);
-        for (unsigned k = 0; k < 4; ++k) c[k] = fast::lerp8(c[k], d[k], fraction);
+        // Opaque: both levels' alphas are 255 (see filter8), and so is their blend.
+        for (unsigned k = 0; k < (kOpaque ? 3u : 4u); ++k) c[k] = fast::lerp8(c[k], d[k], fraction);
     }
     const __m256 scale = _mm256_set1_ps(1.0f / 255.0f);
     for (unsigned k = 0; k < 4; ++k) c[k] = _mm256_mul_ps(c[k], scale);
 }
 
-inline void sample(const FusedStageTexture& s, Plan p, __m256 fraction, __m256 u, __m256 v, __m256* c) {
+// Always inlined: as a call its four results went through memory (textured
+// -1.2 %, multitex_fog -2.3 % instructions inlined).
+__attribute__((always_inline)) inline void sample(const FusedStageTexture& s, Plan p, __m256 fraction, __m256 u,
+                                                  __m256 v, __m256* c) {
     if (s.clamp) {
         s.opaque ? filterPacked<true, true>(s, p, fraction, u, v, c) : filterPacked<true, false>(s, p, fraction, u, v, c);
     } else {
@@ -226,6 +230,15 @@ inline __m256i shade(const FusedQuadShading& q, const __m256 (&c)[4], __m256i ol
     return pixel;
 }
 
+// shade without a blend into an X8R8G8B8 target: the colour saturated and
+// encoded, alpha 255.
+inline __m256i shadeOpaque(const __m256 (&c)[4]) {
+    __m256i pixel = _mm256_set1_epi32(int32_t(0xFF000000u));
+    pixel = _mm256_or_si256(pixel, _mm256_slli_epi32(encode8(sat8(c[0])), 16));
+    pixel = _mm256_or_si256(pixel, _mm256_slli_epi32(encode8(sat8(c[1])), 8));
+    return _mm256_or_si256(pixel, encode8(sat8(c[2])));
+}
+
 template <FusedDepth D>
 constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
 
@@ -238,6 +251,18 @@ struct PixelQueue {
     Plan plan0, plan1;
     unsigned count;
 };
+
+// An empty queue, its registers zeroed one by one (an aggregate
+// initialisation became a rep stos, slow to start, once per triangle).
+inline void initQueue(PixelQueue& queue) {
+    queue.x = _mm256_setzero_si256();
+    queue.y = _mm256_setzero_si256();
+    queue.fraction0 = _mm256_setzero_ps();
+    queue.fraction1 = _mm256_setzero_ps();
+    queue.plan0 = Plan{0, 0.0f};
+    queue.plan1 = Plan{0, 0.0f};
+    queue.count = 0;
+}
 
 // Per 8-bit lane mask, the lanes that are set, first to last, as 3-bit
 // indices in nibbles (lane k of the result takes nibble k).
@@ -286,8 +311,13 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
     // alphas the alpha operation reads (saturated by the output).
     for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
-    const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
-    c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
+    // Alpha only where the output reads it (a blend, an alpha target).
+    const bool alphaOut = q.blend != FusedBlend::Off || q.alphaTarget;
+    c[3] = one;
+    if (alphaOut) {
+        const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
+        c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
+    }
     if (q.secondStage) {
         sample(q.stage[1], queue.plan1, fraction1, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
         for (unsigned ch = 0; ch < 3; ++ch) {
@@ -318,7 +348,7 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     }
     alignas(32) uint32_t pixels[8];
     alignas(32) int32_t at[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(pixels), shade(q, c, old));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(pixels), alphaOut ? shade(q, c, old) : shadeOpaque(c));
     _mm256_store_si256(reinterpret_cast<__m256i*>(at), offsets);
     for (unsigned k = 0; k < n; ++k) std::memcpy(target.color + uint32_t(at[k]), &pixels[k], 4);
 }
@@ -383,11 +413,6 @@ template <bool kPerspective>
 inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const FusedPlane (&uv)[2], QuadPair* pairs,
                       unsigned count, unsigned stage) {
     auto plansOf = [&](unsigned i) { return stage == 0 ? pairs[i].p0 : pairs[i].p1; };
-    if (!s.needsLod) {
-        const Plan p = makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear);
-        for (unsigned i = 0; i < count; ++i) plansOf(i)[0] = plansOf(i)[1] = p;
-        return;
-    }
     __m256 packed = _mm256_set1_ps(1.0f);  // lanes of absent pairs: computed, not read
     for (unsigned i = 0; i < count; ++i) {
         const Interpolation<kPerspective> attribute(t, pairs[i].x, pairs[i].y);
@@ -409,14 +434,31 @@ inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const 
     }
 }
 
+// The plans of the stages that take a level of detail; the others' plans
+// were set once per triangle (fixedPlans).
 template <bool kPerspective>
 inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
     const FusedQuadShading& q = *t.quads;
-    planStage<kPerspective>(t, q.stage[0], t.uv, pairs, count, 0);
-    if (q.secondStage) {
-        planStage<kPerspective>(t, q.stage[1], t.uv1, pairs, count, 1);
-    } else {
-        for (unsigned i = 0; i < count; ++i) pairs[i].p1[0] = pairs[i].p1[1] = Plan{0, 0.0f};
+    if (q.stage[0].needsLod) planStage<kPerspective>(t, q.stage[0], t.uv, pairs, count, 0);
+    if (q.secondStage && q.stage[1].needsLod) planStage<kPerspective>(t, q.stage[1], t.uv1, pairs, count, 1);
+}
+
+// The plans that do not depend on the quad (no level of detail; stage 1
+// absent), written into every pair once per triangle: written per group
+// of pairs, each plan's two fields were stored apart and read back as one,
+// a store-forwarding stall per pair.
+template <unsigned N>
+inline void fixedPlans(const FusedQuadShading& q, QuadPair (&pairs)[N]) {
+    auto fixed = [](const FusedStageTexture& s) { return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear); };
+    const Plan none{0, 0.0f};
+    const bool lod0 = q.stage[0].needsLod, lod1 = q.secondStage && q.stage[1].needsLod;
+    const Plan p0 = lod0 ? none : fixed(q.stage[0]);
+    const Plan p1 = lod1 || !q.secondStage ? none : fixed(q.stage[1]);
+    for (QuadPair& pair : pairs) {
+        pair.p0[0] = p0;
+        pair.p0[1] = p0;
+        pair.p1[0] = p1;
+        pair.p1[1] = p1;
     }
 }
 
@@ -455,11 +497,15 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const __m256i laneY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
+    // Set-up's coverage bits instead of the edges (FusedTriangle::coverage).
+    const bool small = t.coverage != 0;
+    const __m256i laneBit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
-    PixelQueue queue{_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_ps(), _mm256_setzero_ps(),
-                     Plan{0, 0.0f}, Plan{0, 0.0f}, 0};
+    PixelQueue queue;
+    initQueue(queue);
     constexpr unsigned kPairs = 4;  // measured: 8 was slower (more state live)
     QuadPair pairs[kPairs];
+    fixedPlans(*t.quads, pairs);
     unsigned pairCount = 0;
     auto drain = [&] {
         planPairs<kPerspective>(t, pairs, pairCount);
@@ -521,13 +567,24 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
             const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(qx), laneX);
             const __m256i inRect =
                 _mm256_and_si256(rows, _mm256_and_si256(_mm256_cmpgt_epi32(x, left), _mm256_cmpgt_epi32(right, x)));
-            __m256i outside = _mm256_setzero_si256();
-            for (uint32_t e = 0; e < 3; ++e) {
-                outside = _mm256_or_si256(outside, edge[e]);
-                edge[e] = _mm256_sub_epi32(edge[e], columnStep[e]);
+            __m256i pass;
+            if (small) {
+                // Rows qy, qy + 1 and columns qx to qx + 3 of the bits, as
+                // lanes TL, TR, BL, BR of two quads (inside the rectangle).
+                const int32_t at = 8 * (qy - y0) + (qx - x0);
+                const uint32_t upper = uint32_t(t.coverage >> at) & 0xFu, lower = uint32_t(t.coverage >> (at + 8)) & 0xFu;
+                const uint32_t lanes = (upper & 3u) | (lower & 3u) << 2 | (upper >> 2) << 4 | (lower >> 2) << 6;
+                if (lanes == 0) continue;
+                pass = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int32_t(lanes)), laneBit), laneBit);
+            } else {
+                __m256i outside = _mm256_setzero_si256();
+                for (uint32_t e = 0; e < 3; ++e) {
+                    outside = _mm256_or_si256(outside, edge[e]);
+                    edge[e] = _mm256_sub_epi32(edge[e], columnStep[e]);
+                }
+                pass = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), inRect);
+                if (_mm256_testz_si256(pass, pass)) continue;
             }
-            __m256i pass = _mm256_andnot_si256(_mm256_srai_epi32(outside, 31), inRect);
-            if (_mm256_testz_si256(pass, pass)) continue;
 
             if constexpr (D != FusedDepth::None) {
                 const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
