@@ -82,11 +82,12 @@ HRESULT Device::Clear(DWORD rect_count, const D3DRECT* rects, DWORD flags, D3DCO
         r.x1 = std::min(r.x1, area.x1);
         r.y1 = std::min(r.y1, area.y1);
         if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
-        // Rows y0 + first .. y0 + end; every pixel is written once whatever
-        // the bands, so the bits do not depend on the thread count.
+        // Target rows [first, end) of the rectangle's; every pixel is written
+        // once whatever the bands, so the bits do not depend on the thread count.
         auto fillRows = [&](uint32_t first, uint32_t end) {
-            const uint32_t y0 = r.y0 + first;
-            const uint32_t y1 = r.y0 + end;
+            const uint32_t y0 = std::max(first, r.y0);
+            const uint32_t y1 = end;
+            if (y0 >= y1) return;
             // Multisampled surfaces: every sample plane (api/multisample.h).
             for (uint32_t plane = 0; clearTarget && plane < colourPlanes; ++plane) {
                 format::Surface p = colour;
@@ -102,9 +103,11 @@ HRESULT Device::Clear(DWORD rect_count, const D3DRECT* rects, DWORD flags, D3DCO
         using FillRows = decltype(fillRows);
         auto run = [](void* context, uint32_t first, uint32_t end) { (*static_cast<FillRows*>(context))(first, end); };
         if (m_renderer) {
-            m_renderer->forEachBand(r.y1 - r.y0, run, &fillRows);  // the targets' rows on every thread
+            // Rows [0, y1) in the renderer's tile-row bands (each on the thread
+            // that renders its tiles); those above y0 are skipped.
+            m_renderer->forEachBand(r.y1, run, &fillRows);
         } else {
-            fillRows(0, r.y1 - r.y0);
+            fillRows(r.y0, r.y1);
         }
     };
 

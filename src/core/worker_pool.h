@@ -59,6 +59,24 @@ private:
     std::vector<std::thread> m_threads;
 };
 
+// Work shared out by owner: a participant takes the items it owns first
+// (counted off by its own cursor, a cache line of its own), then the items
+// the other owners have left (a worker that woke late, an uneven split). So
+// an item lands on its owner's thread, and in its core's cache, job after
+// job, unless the owner falls behind. take(owner, i) does owner's item i
+// and returns true, or returns false when the owner has no item i.
+struct alignas(64) OwnerCursor {
+    std::atomic<uint32_t> next{0};
+};
+template <class Take>
+void takeOwnedFirst(OwnerCursor* cursors, unsigned owners, unsigned participant, Take take) {
+    for (unsigned k = 0; k < owners; ++k) {
+        const unsigned owner = (participant + k) % owners;
+        while (take(owner, cursors[owner].next.fetch_add(1, std::memory_order_relaxed))) {
+        }
+    }
+}
+
 // The participant count for a requested thread count: 0 means every core
 // (std::thread::hardware_concurrency(), at least 1); otherwise clamped to
 // [1, kMaxThreads].

@@ -4,7 +4,6 @@
 #include "pipeline/geometry.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
 #include <limits>
 #include <utility>
@@ -238,10 +237,16 @@ void processGeometry(const DrawCall& draw, ScreenPrimitives& out, GeometryScratc
         if (clipStatus) foldClipCodes(begin, end, folds[p]);
     };
     if (parts > 1) {
-        // Parts from a counter: a worker that wakes late leaves its part to the others.
-        std::atomic<unsigned> nextPart{0};
-        auto transform = [&](unsigned) {
-            for (unsigned p; (p = nextPart.fetch_add(1, std::memory_order_relaxed)) < parts;) transformPart(p);
+        // Participant p transforms part p, where the renderer's set-up parts
+        // of the same primitives run (renderer.cpp); a worker that wakes
+        // late leaves its part to the others.
+        core::OwnerCursor cursors[core::kMaxThreads];
+        auto transform = [&](unsigned participant) {
+            core::takeOwnedFirst(cursors, parts, participant, [&](unsigned owner, uint32_t i) {
+                if (i != 0) return false;
+                transformPart(owner);
+                return true;
+            });
         };
         pool->run(transform);
         for (unsigned p = 1; p < parts; ++p) {

@@ -75,7 +75,7 @@ private:
 }  // namespace
 
 // What every thread rendering the draw's tiles reads; nothing in it changes
-// while the tiles render.
+// while the tiles render but the cursors.
 struct Renderer::TileWork {
     const Part* parts;
     unsigned partCount;
@@ -85,45 +85,50 @@ struct Renderer::TileWork {
     const VertexLayout& layout;
     PixelStages stages;
     const kernels::FusedFill* fused;  // null: every primitive through the batch path
-    std::atomic<size_t> next{0};
+    const std::vector<uint32_t>* own = nullptr;  // pool draws: each owner's tiles
+    core::OwnerCursor* cursors = nullptr;
+    unsigned owners = 0;
 
-    // Renders tiles until none is left; each thread has its own rasterisers
-    // (all the mutable state of a tile, one per part), so a tile is one
-    // thread's at a time.
-    void operator()(unsigned) {
-        render([this] { return next.fetch_add(1, std::memory_order_relaxed); });
+    // Renders the participant's own tiles, then the others' that are left.
+    // Each thread has its own rasterisers (all the mutable state of a tile,
+    // one per part), so a tile is one thread's at a time.
+    void operator()(unsigned participant) {
+        LazyRasterizer rasterizers[kMaxParts];
+        core::takeOwnedFirst(cursors, owners, participant, [&](unsigned owner, uint32_t i) {
+            if (i >= own[owner].size()) return false;
+            renderTile(rasterizers, own[owner][i]);
+            return true;
+        });
     }
     // Every tile on the calling thread (a draw rendered inline): no atomic
     // per tile, which after the kernels' stores was most of this loop's time.
     void renderInline() {
-        size_t i = 0;
-        render([&i] { return i++; });
+        LazyRasterizer rasterizers[kMaxParts];
+        for (uint32_t tile : tiles) renderTile(rasterizers, tile);
     }
 
-    template <class NextTile>
-    void render(NextTile nextTile) {
-        LazyRasterizer rasterizers[kMaxParts];
-        for (size_t i; (i = nextTile()) < tiles.size();) {
-            const uint32_t tile = tiles[i];
-            const PixelRect rect = parts[0].bins.tileRect(tile);
-            for (unsigned p = 0; p < partCount; ++p) {
-                const auto primitives = parts[p].bins.primitives(tile);
-                if (primitives.empty()) continue;
-                if (!rasterizers[p]) {
-                    rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster,
-                                           pixelStagesSink(stages));
-                    rasterizers[p]->deferBatchDefaults(layout, draw.raster.pointSprite);
-                    if (fused) rasterizers[p]->setFusedFill(fused);
-                }
-                rasterizers[p]->renderTile(rect, primitives);
+    void renderTile(LazyRasterizer (&rasterizers)[kMaxParts], uint32_t tile) {
+        const PixelRect rect = parts[0].bins.tileRect(tile);
+        for (unsigned p = 0; p < partCount; ++p) {
+            const auto primitives = parts[p].bins.primitives(tile);
+            if (primitives.empty()) continue;
+            if (!rasterizers[p]) {
+                rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster, pixelStagesSink(stages));
+                rasterizers[p]->deferBatchDefaults(layout, draw.raster.pointSprite);
+                if (fused) rasterizers[p]->setFusedFill(fused);
             }
+            rasterizers[p]->renderTile(rect, primitives);
         }
     }
 };
 
 Renderer::Renderer(const RendererOptions& options) : m_reference(options.reference) {
     const unsigned threads = options.reference ? 1 : options.threads;
-    if (threads > 1) m_pool = std::make_unique<core::WorkerPool>(threads);
+    if (threads > 1) {
+        m_pool = std::make_unique<core::WorkerPool>(threads);
+        m_ownTiles.resize(m_pool->participants());
+        m_cursors = std::make_unique<core::OwnerCursor[]>(m_pool->participants());
+    }
     m_parts.resize(threads > 1 ? kMaxParts : 1);
 }
 
@@ -208,15 +213,19 @@ void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_
         rows(context, 0, count);
         return;
     }
-    // Bands from a counter: a worker that wakes late leaves its band to the others.
-    const unsigned bands = m_pool->participants();
-    std::atomic<unsigned> nextBand{0};
-    auto band = [&](unsigned) {
-        for (unsigned b; (b = nextBand.fetch_add(1, std::memory_order_relaxed)) < bands;) {
-            const uint32_t first = uint32_t(uint64_t(count) * b / bands);
-            const uint32_t end = uint32_t(uint64_t(count) * (b + 1) / bands);
-            if (first < end) rows(context, first, end);
-        }
+    // Participant o's bands are tile rows o, o + n, o + 2n, ... (the rows
+    // of its tiles, tileRowOwner), the others' left taken when it is done.
+    const unsigned owners = m_pool->participants();
+    const uint32_t bands = (count + raster::kTileSize - 1) >> raster::kTileShift;
+    for (unsigned o = 0; o < owners; ++o) m_cursors[o].next.store(0, std::memory_order_relaxed);
+    auto band = [&](unsigned participant) {
+        core::takeOwnedFirst(m_cursors.get(), owners, participant, [&](unsigned owner, uint32_t i) {
+            const uint32_t b = owner + owners * i;
+            if (b >= bands) return false;
+            const uint32_t first = b << raster::kTileShift;
+            rows(context, first, std::min<uint32_t>(count, first + raster::kTileSize));
+            return true;
+        });
     };
     m_pool->run(band);
 }
@@ -253,13 +262,21 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
         part.bins.build(part.setup, target.color.width, target.color.height, draw.raster.samples);
     };
     if (parts > 1) {
-        // Parts are taken from a counter: how many primitives of a range
-        // survive culling varies (a sphere's upper half against its lower
-        // half seen from above: 70 % against 30 %), so more parts than
-        // threads keep the threads equally busy.
-        std::atomic<unsigned> nextPart{0};
-        auto setUp = [&](unsigned) {
-            for (unsigned p; (p = nextPart.fetch_add(1, std::memory_order_relaxed)) < parts;) setUpPart(p);
+        // Participant q owns parts [parts q / n, parts (q + 1) / n), those
+        // whose vertices geometry's part q transformed (and whose buffers it
+        // wrote the draw before). How many primitives of a range survive
+        // culling varies (a sphere's upper half against its lower half seen
+        // from above: 70 % against 30 %): the owner done first takes the
+        // other's parts that are left.
+        const unsigned owners = m_pool->participants();
+        for (unsigned o = 0; o < owners; ++o) m_cursors[o].next.store(0, std::memory_order_relaxed);
+        auto setUp = [&](unsigned participant) {
+            core::takeOwnedFirst(m_cursors.get(), owners, participant, [&](unsigned owner, uint32_t i) {
+                const unsigned p = parts * owner / owners + i;
+                if (p >= parts * (owner + 1) / owners) return false;
+                setUpPart(p);
+                return true;
+            });
         };
         m_pool->run(setUp);
     } else {
@@ -286,6 +303,17 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}, fused};
     const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
     if (m_pool && !small) {
+        const unsigned owners = m_pool->participants();
+        for (unsigned o = 0; o < owners; ++o) {
+            m_ownTiles[o].clear();
+            m_cursors[o].next.store(0, std::memory_order_relaxed);
+        }
+        const raster::Bins& bins = m_parts[0].bins;
+        for (uint32_t tile : tiles)
+            m_ownTiles[tileRowOwner(uint32_t(bins.tileRect(tile).top) >> raster::kTileShift, owners)].push_back(tile);
+        work.own = m_ownTiles.data();
+        work.cursors = m_cursors.get();
+        work.owners = owners;
         m_pool->run(work);
     } else {
         work.renderInline();

@@ -47,9 +47,12 @@ public:
 
     DrawOutcome draw(const DrawCall& draw);
 
-    // Calls rows(context, first, end) over bands that partition [0, count),
-    // one band per participant, on the pool when there is one and the work
-    // is big enough (Clear's rows). Must not run while a draw renders.
+    // Calls rows(context, first, end) over bands that partition target rows
+    // [0, count), on the pool when there is one and the work is big enough
+    // (Clear's rows). A band is a tile row (kTileSize target rows), given
+    // first to the participant that owns the draws' tiles in it: a clear
+    // then writes the lines the next draw's tiles will, on the same core.
+    // Must not run while a draw renders.
     void forEachBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context);
 
 private:
@@ -63,6 +66,14 @@ private:
         raster::Bins bins;
     };
     struct TileWork;
+    // The participant owning a tile row: its tiles in every draw and its
+    // rows in every clear, so that the target's colour and depth lines stay
+    // in one core's cache from draw to draw and frame to frame (a line moved
+    // between the cores costs a round trip: 150-570 ns on this VM). Rows
+    // alternate: a draw over part of the screen still has tiles of each
+    // owner. A participant out of tiles takes its neighbours' (a worker
+    // waking late, or a draw over one owner's rows).
+    static unsigned tileRowOwner(uint32_t tileRow, unsigned owners) { return tileRow % owners; }
 
     // The draw's interpolation layout, rebuilt only when what it depends on
     // (the vertex layout, flat shading, point sprites) changed since the
@@ -92,6 +103,8 @@ private:
     std::vector<Part> m_parts;           // kMaxParts with a pool, else 1
     std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
     std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
+    std::vector<std::vector<uint32_t>> m_ownTiles;  // with a pool: each participant's tiles of the draw, row order
+    std::unique_ptr<core::OwnerCursor[]> m_cursors;  // with a pool: one per participant, reset per job
     struct {
         bool valid = false;
         VertexLayout layout;
