@@ -1,10 +1,9 @@
 // One draw, as in the pipeline diagram: geometry, set-up, binning, then each
 // tile's primitives in submission order through rasterisation, pixel shading
-// and the output stage, the tiles shared out among the worker threads, each
-// tile row owned by one of them. Big draws are also assembled in ranges,
-// then set up and binned in parts, one per range and owner: a tile renders
-// its owner's part of range 0, then of range 1, ..., which is submission
-// order again.
+// and the output stage, the tiles shared out among the worker threads. Big
+// draws are also assembled, set up and binned in parts, one per thread: a
+// tile then renders part 0's primitives in it, then part 1's, ..., which is
+// submission order again.
 #include "pipeline/renderer.h"
 
 #include <algorithm>
@@ -58,16 +57,12 @@ public:
     LazyRasterizer(const LazyRasterizer&) = delete;
     LazyRasterizer& operator=(const LazyRasterizer&) = delete;
 
-    // Built over `setup` (a thread that takes another owner's tile meets
-    // the other owner's parts: it builds that part's rasteriser again).
-    bool builtFor(const raster::SetupBuffer& setup) const { return m_built && m_setup == &setup; }
+    explicit operator bool() const { return m_built; }
     raster::TileRasterizer* operator->() { return &m_value; }
     template <class... Args>
-    void emplace(const raster::SetupBuffer& setup, Args&&... args) {
-        if (m_built) m_value.~TileRasterizer();
-        new (&m_value) raster::TileRasterizer(setup, std::forward<Args>(args)...);
+    void emplace(Args&&... args) {
+        new (&m_value) raster::TileRasterizer(std::forward<Args>(args)...);
         m_built = true;
-        m_setup = &setup;
     }
 
 private:
@@ -75,7 +70,6 @@ private:
         raster::TileRasterizer m_value;
     };
     bool m_built = false;
-    const raster::SetupBuffer* m_setup = nullptr;
 };
 
 }  // namespace
@@ -84,8 +78,7 @@ private:
 // while the tiles render but the cursors.
 struct Renderer::TileWork {
     const Part* parts;
-    unsigned partCount;   // per owner: a tile of owner o renders parts o partCount .. + partCount
-    unsigned partOwners;  // 1 unless parted
+    unsigned partCount;
     std::span<const uint32_t> tiles;
     const raster::DrawInterpolation& interpolation;
     const DrawCall& draw;
@@ -116,16 +109,15 @@ struct Renderer::TileWork {
 
     void renderTile(LazyRasterizer (&rasterizers)[kMaxParts], uint32_t tile) {
         const PixelRect rect = parts[0].bins.tileRect(tile);
-        const Part* own = parts + partCount * raster::tileRowOwner(uint32_t(rect.top) >> raster::kTileShift, partOwners);
-        for (unsigned r = 0; r < partCount; ++r) {
-            const auto primitives = own[r].bins.primitives(tile);
+        for (unsigned p = 0; p < partCount; ++p) {
+            const auto primitives = parts[p].bins.primitives(tile);
             if (primitives.empty()) continue;
-            if (!rasterizers[r].builtFor(own[r].setup)) {
-                rasterizers[r].emplace(own[r].setup, interpolation, draw.raster, pixelStagesSink(stages));
-                rasterizers[r]->deferBatchDefaults(layout, draw.raster.pointSprite);
-                if (fused) rasterizers[r]->setFusedFill(fused);
+            if (!rasterizers[p]) {
+                rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster, pixelStagesSink(stages));
+                rasterizers[p]->deferBatchDefaults(layout, draw.raster.pointSprite);
+                if (fused) rasterizers[p]->setFusedFill(fused);
             }
-            rasterizers[r]->renderTile(rect, primitives);
+            rasterizers[p]->renderTile(rect, primitives);
         }
     }
 };
@@ -137,8 +129,7 @@ Renderer::Renderer(const RendererOptions& options) : m_reference(options.referen
         m_ownTiles.resize(m_pool->participants());
         m_cursors = std::make_unique<core::OwnerCursor[]>(m_pool->participants());
     }
-    m_parts.resize(m_pool ? kMaxParts * m_pool->participants() : 1);
-    if (m_pool) m_ranges.resize(kMaxParts);
+    m_parts.resize(threads > 1 ? kMaxParts : 1);
 }
 
 const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& layout, const RasterState& state) {
@@ -223,8 +214,7 @@ void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_
         return;
     }
     // Participant o's bands are tile rows o, o + n, o + 2n, ... (the rows
-    // of its tiles, raster::tileRowOwner), the others' left taken when it
-    // is done.
+    // of its tiles, tileRowOwner), the others' left taken when it is done.
     const unsigned owners = m_pool->participants();
     const uint32_t bands = (count + raster::kTileSize - 1) >> raster::kTileShift;
     for (unsigned o = 0; o < owners; ++o) m_cursors[o].next.store(0, std::memory_order_relaxed);
@@ -244,7 +234,9 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};
 
-    // Big draws leave their primitive stage to the parts (see below).
+    // Big draws run their primitive stage, set-up and binning in parts (each
+    // a range of the draw's primitives, taken by one participant), from
+    // assembly to bins without waiting for the other parts.
     const bool parted = m_pool && draw.input.primitiveCount >= kPartedSetupPrimitives;
     DeferredAssembly deferred;
     processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
@@ -255,56 +247,48 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     const PixelEntry& pixel = pixelFor(draw);
     const PixelState* wrap = pixel.wrap ? &pixel.state : nullptr;
 
-    const uint32_t width = target.color.width, height = target.color.height;
-    if (parted) {
-        // Ranges of the draw's primitives are assembled, clipped and culled,
-        // participant q owning ranges [R q / n, R (q + 1) / n), those whose
-        // vertices geometry's part q transformed; then owner o sets up and
-        // bins the primitives of every range in its tile rows (part (o, r)),
-        // for the tiles it renders. Work left by an owner (late, or with
-        // more: how many primitives of a range survive culling varies, a
-        // sphere's upper half against its lower half seen from above is 70 %
-        // against 30 %) is taken by the others.
+    const size_t count = parted ? deferred.input.primitiveCount : raster::primitiveCount(m_primitives);
+    const unsigned parts = parted ? unsigned(m_parts.size()) : 1;
+    auto setUpPart = [&](unsigned p) {
+        Part& part = m_parts[p];
+        part.setup.clear();
+        const uint32_t first = uint32_t(count * p / parts), last = uint32_t(count * (p + 1) / parts);
+        if (parted) {
+            assemblePart(deferred, m_primitives, first, last, part.primitives);
+            raster::setupPrimitives(part.primitives, draw.raster, interpolation, part.setup, wrap);
+        } else {
+            raster::setupPrimitiveRange(m_primitives, first, last, draw.raster, interpolation, part.setup, wrap);
+        }
+        part.bins.build(part.setup, target.color.width, target.color.height, draw.raster.samples);
+    };
+    if (parts > 1) {
+        // Participant q owns parts [parts q / n, parts (q + 1) / n), those
+        // whose vertices geometry's part q transformed (and whose buffers it
+        // wrote the draw before). How many primitives of a range survive
+        // culling varies (a sphere's upper half against its lower half seen
+        // from above: 70 % against 30 %): the owner done first takes the
+        // other's parts that are left.
         const unsigned owners = m_pool->participants();
-        const size_t count = deferred.input.primitiveCount;
-        for (unsigned o = 0; o < owners; ++o) m_cursors[o].next.store(0, std::memory_order_relaxed);
-        auto assemble = [&](unsigned participant) {
-            core::takeOwnedFirst(m_cursors.get(), owners, participant, [&](unsigned owner, uint32_t i) {
-                const unsigned r = kMaxParts * owner / owners + i;
-                if (r >= kMaxParts * (owner + 1) / owners) return false;
-                assemblePart(deferred, m_primitives, uint32_t(count * r / kMaxParts),
-                             uint32_t(count * (r + 1) / kMaxParts), m_ranges[r]);
-                return true;
-            });
-        };
-        m_pool->run(assemble);
         for (unsigned o = 0; o < owners; ++o) m_cursors[o].next.store(0, std::memory_order_relaxed);
         auto setUp = [&](unsigned participant) {
-            core::takeOwnedFirst(m_cursors.get(), owners, participant, [&](unsigned owner, uint32_t r) {
-                if (r >= kMaxParts) return false;
-                Part& part = m_parts[owner * kMaxParts + r];
-                part.setup.clear();
-                part.setup.rows = {owner, owners};
-                raster::setupPrimitives(m_ranges[r], draw.raster, interpolation, part.setup, wrap);
-                part.bins.build(part.setup, width, height, draw.raster.samples);
+            core::takeOwnedFirst(m_cursors.get(), owners, participant, [&](unsigned owner, uint32_t i) {
+                const unsigned p = parts * owner / owners + i;
+                if (p >= parts * (owner + 1) / owners) return false;
+                setUpPart(p);
                 return true;
             });
         };
         m_pool->run(setUp);
     } else {
-        Part& part = m_parts[0];
-        part.setup.clear();
-        part.setup.rows = {};
-        raster::setupPrimitives(m_primitives, draw.raster, interpolation, part.setup, wrap);
-        part.bins.build(part.setup, width, height, draw.raster.samples);
+        setUpPart(0);
     }
 
     // The tiles any part has primitives in, in row order.
     std::span<const uint32_t> tiles = m_parts[0].bins.activeTiles();
-    if (parted) {
+    if (parts > 1) {
         m_tileMarks.assign(m_parts[0].bins.tileCount(), 0);
-        for (const Part& part : m_parts)
-            for (uint32_t tile : part.bins.activeTiles()) m_tileMarks[tile] = 1;
+        for (unsigned p = 0; p < parts; ++p)
+            for (uint32_t tile : m_parts[p].bins.activeTiles()) m_tileMarks[tile] = 1;
         m_tiles.clear();
         for (uint32_t tile = 0; tile < m_tileMarks.size(); ++tile)
             if (m_tileMarks[tile]) m_tiles.push_back(tile);
@@ -316,10 +300,8 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     const PixelShading& shading = *pixel.shading;
     const output::OutputStage& output = outputStageFor(draw);
     const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
-    const unsigned partOwners = parted ? m_pool->participants() : 1;
-    TileWork work{m_parts.data(), parted ? kMaxParts : 1, partOwners, tiles, interpolation, draw, m_primitives.layout,
-                  {&shading, &output}, fused};
-    const bool small = !parted && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
+    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}, fused};
+    const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
     if (m_pool && !small) {
         const unsigned owners = m_pool->participants();
         for (unsigned o = 0; o < owners; ++o) {
@@ -328,8 +310,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
         }
         const raster::Bins& bins = m_parts[0].bins;
         for (uint32_t tile : tiles)
-            m_ownTiles[raster::tileRowOwner(uint32_t(bins.tileRect(tile).top) >> raster::kTileShift, owners)]
-                .push_back(tile);
+            m_ownTiles[tileRowOwner(uint32_t(bins.tileRect(tile).top) >> raster::kTileShift, owners)].push_back(tile);
         work.own = m_ownTiles.data();
         work.cursors = m_cursors.get();
         work.owners = owners;

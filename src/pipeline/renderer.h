@@ -56,16 +56,25 @@ public:
     void forEachBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context);
 
 private:
-    // A big draw's primitives are assembled in kMaxParts ranges (with a
-    // pool), then set up and binned in parts: part (o, r) holds range r's
-    // primitives in owner o's tile rows (tileRowOwner), so the set-up a tile
-    // reads is written by the thread that renders the tile.
+    // A big draw's primitives are assembled, set up and binned in kMaxParts
+    // parts (with a pool), each by one thread, the threads taking parts in
+    // turn.
     static constexpr unsigned kMaxParts = 8;
     struct Part {
+        ScreenPrimitives primitives;  // the part's assembled primitives (parted draws)
         raster::SetupBuffer setup;
         raster::Bins bins;
     };
     struct TileWork;
+    // The participant owning a tile row: its tiles in every draw and its
+    // rows in every clear, so that the target's colour and depth lines stay
+    // in one core's cache from draw to draw and frame to frame (a line moved
+    // between the cores costs a round trip: 150-570 ns on this VM). Rows
+    // alternate: a draw over part of the screen still has tiles of each
+    // owner. A participant out of tiles takes its neighbours' (a worker
+    // waking late, or a draw over one owner's rows).
+    static unsigned tileRowOwner(uint32_t tileRow, unsigned owners) { return tileRow % owners; }
+
     // The draw's interpolation layout, rebuilt only when what it depends on
     // (the vertex layout, flat shading, point sprites) changed since the
     // last draw: runs of small draws share it.
@@ -91,8 +100,7 @@ private:
     // Per-draw working memory, kept from draw to draw.
     GeometryScratch m_geometry;
     ScreenPrimitives m_primitives;
-    std::vector<ScreenPrimitives> m_ranges;  // parted draws: each range's assembled primitives (kMaxParts)
-    std::vector<Part> m_parts;               // part (o, r) at o kMaxParts + r with a pool, else 1
+    std::vector<Part> m_parts;           // kMaxParts with a pool, else 1
     std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
     std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
     std::vector<std::vector<uint32_t>> m_ownTiles;  // with a pool: each participant's tiles of the draw, row order

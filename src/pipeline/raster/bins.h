@@ -14,22 +14,6 @@ namespace d3d8cpu::pipeline::raster {
 constexpr int kTileShift = 6;
 constexpr int32_t kTileSize = 1 << kTileShift;  // 64x64 pixels
 
-// The owner of a tile row among `owners` threads: its tiles in every draw,
-// its rows in every clear (Renderer), the same from frame to frame so that
-// the target's lines stay in one core's cache. Rows alternate, so that a
-// draw over part of the screen still has tiles of every owner.
-inline uint32_t tileRowOwner(uint32_t tileRow, uint32_t owners) { return tileRow % owners; }
-
-// Whether pixel rows [top, bottom) (top < bottom) touch a tile row of `rows`.
-inline bool touchesTileRows(int32_t top, int32_t bottom, const SetupBuffer::TileRows& rows) {
-    if (rows.owners == 1) return true;
-    const uint32_t first = uint32_t(top) >> kTileShift, last = uint32_t(bottom - 1) >> kTileShift;
-    if (last - first + 1 >= rows.owners) return true;
-    for (uint32_t r = first; r <= last; ++r)
-        if (tileRowOwner(r, rows.owners) == rows.owner) return true;
-    return false;
-}
-
 class Bins {
 public:
     // Sorts the primitives of `setup` into the tiles of a target of

@@ -98,7 +98,7 @@ void setupLine(const ScreenPrimitives& primitives, const uint32_t* indices, cons
     p.bounds.top = std::max(r.top, state.scissor.top);
     p.bounds.right = std::min(r.right, state.scissor.right);
     p.bounds.bottom = std::min(r.bottom, state.scissor.bottom);
-    if (p.bounds.empty() || !touchesTileRows(p.bounds.top, p.bounds.bottom, out.rows)) return;
+    if (p.bounds.empty()) return;
 
     // Values vary along the line only: the gradient is the line's direction
     // scaled so that it moves from one end's value to the other's (measured

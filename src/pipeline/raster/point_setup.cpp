@@ -35,7 +35,7 @@ void setupPoint(const ScreenPrimitives& primitives, uint32_t index, const Raster
     if (p.rect.left >= p.rect.right || p.rect.top >= p.rect.bottom) return;
     p.bounds = coveredPixels(p.rect.left, p.rect.top, p.rect.right - 1, p.rect.bottom - 1, sampleMargin(state),
                              state.scissor);
-    if (p.bounds.empty() || !touchesTileRows(p.bounds.top, p.bounds.bottom, out.rows)) return;
+    if (p.bounds.empty()) return;
 
     const SpriteFrame sprite{fromFixed(p.rect.left), fromFixed(p.rect.top), size};
     const float* const vertices[3] = {v, v, v};

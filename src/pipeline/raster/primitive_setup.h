@@ -115,13 +115,6 @@ private:
 struct SetupBuffer {
     std::vector<PrimitiveSetup> primitives;
     PlaneBuffer planes;
-    // The tile rows the buffer is for: those r with r % owners == owner (a
-    // parted draw's part for one owner's tiles, bins.h tileRowOwner).
-    // Set-up drops a primitive whose bounds touch none of them, before its
-    // planes; every row by default. clear() keeps it.
-    struct TileRows {
-        uint32_t owner = 0, owners = 1;
-    } rows;
 
     void clear() {
         primitives.clear();

@@ -6,7 +6,6 @@
 #include <cstdlib>
 
 #include "pipeline/pixel/pixel_state.h"
-#include "pipeline/raster/bins.h"
 #include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
 #include "pipeline/screen_primitives.h"

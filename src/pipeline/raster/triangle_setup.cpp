@@ -23,14 +23,12 @@ bool insideGuardBand(const float* v) { return std::fabs(v[0]) <= kGuardBand && s
 
 // Edges and pixel bounds of the triangle (X[i], Y[i]) in fixed point; false
 // if it has no area or no pixel inside the scissor.
-bool triangleCoverage(const int32_t X[3], const int32_t Y[3], const RasterState& state, const SetupBuffer& out,
-                      PrimitiveSetup& p) {
+bool triangleCoverage(const int32_t X[3], const int32_t Y[3], const RasterState& state, PrimitiveSetup& p) {
     // Bounds first: an eighth of the geometry scene's triangles lie between
-    // pixel centres and need no edges (and a part for one owner's tile rows
-    // drops the others' triangles here).
+    // pixel centres and need no edges.
     p.bounds = coveredPixels(std::min({X[0], X[1], X[2]}), std::min({Y[0], Y[1], Y[2]}), std::max({X[0], X[1], X[2]}),
                              std::max({Y[0], Y[1], Y[2]}), sampleMargin(state), state.scissor);
-    if (p.bounds.empty() || !touchesTileRows(p.bounds.top, p.bounds.bottom, out.rows)) return false;
+    if (p.bounds.empty()) return false;
     const int64_t area = int64_t(X[1] - X[0]) * (Y[2] - Y[0]) - int64_t(X[2] - X[0]) * (Y[1] - Y[0]);
     if (area == 0) return false;
     // With positive area the inside is where every edge function is positive.
@@ -165,7 +163,7 @@ void setupClippedTriangle(const float* const v[3], const RasterState& state, con
     for (int i = 1; i + 1 < n; ++i) {
         const int32_t X[3] = {toFixed(float(a[0][0])), toFixed(float(a[i][0])), toFixed(float(a[i + 1][0]))};
         const int32_t Y[3] = {toFixed(float(a[0][1])), toFixed(float(a[i][1])), toFixed(float(a[i + 1][1]))};
-        if (triangleCoverage(X, Y, state, out, p)) {
+        if (triangleCoverage(X, Y, state, p)) {
             out.primitives.push_back(p);
             any = true;
         }
@@ -198,7 +196,7 @@ void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, 
     // appendPlanes.
     PrimitiveSetup p;
     p.kind = PrimitiveKind::Triangle;
-    if (!triangleCoverage(X, Y, state, out, p)) return;
+    if (!triangleCoverage(X, Y, state, p)) return;
     if (state.samples == 1 && p.bounds.right - p.bounds.left <= kSmallSide &&
         p.bounds.bottom - p.bounds.top <= kSmallSide) {
         // Most of a dense mesh's triangles: the tiles take these bits
