@@ -230,38 +230,24 @@ void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_
     m_pool->run(band);
 }
 
-bool Renderer::preparable(const DrawCall& draw) { return draw.input.primitiveCount < kPartedSetupPrimitives; }
-
-void Renderer::prepare(const DrawCall& draw, Part& out) {
-    out.setup.clear();
-    if (!draw.output.color || draw.raster.scissor.empty()) return;  // draw() renders nothing
-    processGeometry(draw, out.primitives, m_geometry);
-    const raster::DrawInterpolation& interpolation = interpolationFor(out.primitives.layout, draw.raster);
-    const PixelState* wrap = hasCoordinateWrap(draw.pixel) ? &draw.pixel : nullptr;
-    raster::setupPrimitiveRange(out.primitives, 0, raster::primitiveCount(out.primitives), draw.raster, interpolation,
-                                out.setup, wrap);
-    out.bins.build(out.setup, draw.output.color.width, draw.output.color.height, draw.raster.samples);
-}
-
-DrawOutcome Renderer::draw(const DrawCall& draw, const Part* prepared) {
+DrawOutcome Renderer::draw(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};
 
     // Big draws run their primitive stage, set-up and binning in parts (each
     // a range of the draw's primitives, taken by one participant), from
     // assembly to bins without waiting for the other parts.
-    const bool parted = !prepared && m_pool && draw.input.primitiveCount >= kPartedSetupPrimitives;
+    const bool parted = m_pool && draw.input.primitiveCount >= kPartedSetupPrimitives;
     DeferredAssembly deferred;
-    if (!prepared) processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
-    const ScreenPrimitives& primitives = prepared ? prepared->primitives : m_primitives;
-    const DrawOutcome outcome{primitives.clipCodes, primitives.clipUnion, primitives.clipIntersection};
-    const raster::DrawInterpolation& interpolation = interpolationFor(primitives.layout, draw.raster);
+    processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
+    const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
+    const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
     // The pixel shading (kept while the pixel version is known: the draw's
     // pixel state is then not read at all) and D3DRS_WRAPn.
     const PixelEntry& pixel = pixelFor(draw);
     const PixelState* wrap = pixel.wrap ? &pixel.state : nullptr;
 
-    const size_t count = parted ? deferred.input.primitiveCount : prepared ? 0 : raster::primitiveCount(m_primitives);
+    const size_t count = parted ? deferred.input.primitiveCount : raster::primitiveCount(m_primitives);
     const unsigned parts = parted ? unsigned(m_parts.size()) : 1;
     auto setUpPart = [&](unsigned p) {
         Part& part = m_parts[p];
@@ -293,13 +279,12 @@ DrawOutcome Renderer::draw(const DrawCall& draw, const Part* prepared) {
             });
         };
         m_pool->run(setUp);
-    } else if (!prepared) {
+    } else {
         setUpPart(0);
     }
-    const Part* firstPart = prepared ? prepared : m_parts.data();
 
     // The tiles any part has primitives in, in row order.
-    std::span<const uint32_t> tiles = firstPart->bins.activeTiles();
+    std::span<const uint32_t> tiles = m_parts[0].bins.activeTiles();
     if (parts > 1) {
         m_tileMarks.assign(m_parts[0].bins.tileCount(), 0);
         for (unsigned p = 0; p < parts; ++p)
@@ -315,15 +300,15 @@ DrawOutcome Renderer::draw(const DrawCall& draw, const Part* prepared) {
     const PixelShading& shading = *pixel.shading;
     const output::OutputStage& output = outputStageFor(draw);
     const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
-    TileWork work{firstPart, parts, tiles, interpolation, draw, primitives.layout, {&shading, &output}, fused};
-    const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(firstPart->setup, kInlinePixels) <= kInlinePixels);
+    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}, fused};
+    const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
     if (m_pool && !small) {
         const unsigned owners = m_pool->participants();
         for (unsigned o = 0; o < owners; ++o) {
             m_ownTiles[o].clear();
             m_cursors[o].next.store(0, std::memory_order_relaxed);
         }
-        const raster::Bins& bins = firstPart->bins;
+        const raster::Bins& bins = m_parts[0].bins;
         for (uint32_t tile : tiles)
             m_ownTiles[tileRowOwner(uint32_t(bins.tileRect(tile).top) >> raster::kTileShift, owners)].push_back(tile);
         work.own = m_ownTiles.data();

@@ -45,25 +45,7 @@ public:
 
     unsigned threads() const { return m_pool ? m_pool->participants() : 1; }
 
-    // A draw's primitive stage, set-up and bins: made by draw(), or ahead
-    // of it by prepare() (on another thread, in a renderer of its own).
-    struct Part {
-        ScreenPrimitives primitives;  // the part's assembled primitives (parted and prepared draws)
-        raster::SetupBuffer setup;
-        raster::Bins bins;
-    };
-
-    // Renders `draw`; with `prepared` (prepare()'s for this very draw) from
-    // its primitives, set-up and bins: the same bits as without.
-    DrawOutcome draw(const DrawCall& draw, const Part* prepared = nullptr);
-
-    // Whether prepare() takes `draw`: one that draw() would not part.
-    static bool preparable(const DrawCall& draw);
-    // The draw's front end (vertex stage, assembly, set-up, binning) into
-    // `out`, so that a render thread busy with the draws before it only has
-    // its tiles left to render (small draws: the API thread is otherwise
-    // idle). Reads only the draw and what it references.
-    void prepare(const DrawCall& draw, Part& out);
+    DrawOutcome draw(const DrawCall& draw);
 
     // Calls rows(context, first, end) over bands that partition target rows
     // [0, count), on the pool when there is one and the work is big enough
@@ -78,6 +60,11 @@ private:
     // parts (with a pool), each by one thread, the threads taking parts in
     // turn.
     static constexpr unsigned kMaxParts = 8;
+    struct Part {
+        ScreenPrimitives primitives;  // the part's assembled primitives (parted draws)
+        raster::SetupBuffer setup;
+        raster::Bins bins;
+    };
     struct TileWork;
     // The participant owning a tile row: its tiles in every draw and its
     // rows in every clear, so that the target's colour and depth lines stay

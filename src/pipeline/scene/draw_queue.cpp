@@ -33,8 +33,6 @@ DrawQueue::DrawQueue(const RendererOptions& options)
     m_copies.resize(m_slots.size());
     if (m_deferred) {
         m_held.resize(kCapacity);
-        m_apiRenderer = std::make_unique<Renderer>(RendererOptions{false, 1});
-        m_prepared.resize(kPrepared);
         m_thread = std::thread([this] { renderLoop(); });
     }
 }
@@ -76,9 +74,7 @@ void DrawQueue::commit() {
     }
     const uint64_t index = m_api.submitted.load(std::memory_order_relaxed);
     const DrawCall& draw = m_slots[index % kCapacity];
-    Held& held = m_held[index % kCapacity];
-    held = {holdsInput(draw), holdsPalettes(draw)};
-    if (Renderer::preparable(draw)) held.prepared = prepare(index);
+    m_held[index % kCapacity] = {holdsInput(draw), holdsPalettes(draw)};
     const bool big = draw.input.primitiveCount >= kBigDrawPrimitives;
     // Only this thread writes its counters: a plain add, no locked one.
     m_api.bytes.store(m_api.bytes.load(std::memory_order_relaxed) + draw.input.copiedBytes, std::memory_order_relaxed);
@@ -91,23 +87,6 @@ void DrawQueue::commit() {
     m_api.submitted.store(index + 1, big ? std::memory_order_seq_cst : std::memory_order_release);
     if (m_flags.renderSleeping.load() && (big || index + 1 - m_render.rendered.load() >= kWakeBatch))
         wakeRenderThread();
-}
-
-// Draw `index`'s front end into the next entry, once the render thread is
-// done with it (the render side read again only when the values last read
-// say it is not: reading it moves a cache line between the cores).
-int16_t DrawQueue::prepare(uint64_t index) {
-    const unsigned e = m_preparedNext;
-    if (m_preparedFor[e] > m_api.renderedSeen) readRenderSide();
-    if (m_preparedFor[e] > m_api.renderedSeen) {
-        // At most this many draws queued: the draw that used the entry half
-        // the ring on has been rendered.
-        waitForRoom(index - m_preparedFor[(e + kPrepared / 2 - 1) % kPrepared], 0);
-    }
-    m_apiRenderer->prepare(m_slots[index % kCapacity], m_prepared[e]);
-    m_preparedFor[e] = index + 1;
-    m_preparedNext = (e + 1) % kPrepared;
-    return int16_t(e);
 }
 
 // Lets go of what a rendered draw held for itself (buffers, user data,
@@ -247,7 +226,7 @@ void DrawQueue::renderLoop() {
         DrawCall& draw = m_slots[index % kCapacity];
         const size_t bytes = draw.input.copiedBytes;
         const Held held = m_held[index % kCapacity];
-        m_clip.add(m_renderer.draw(draw, held.prepared >= 0 ? &m_prepared[size_t(held.prepared)] : nullptr));
+        m_clip.add(m_renderer.draw(draw));
         if (held.input) releaseInput(draw);
         if (held.palettes) releasePalettes(draw);
         m_render.bytes.store(m_render.bytes.load(std::memory_order_relaxed) + bytes, std::memory_order_relaxed);

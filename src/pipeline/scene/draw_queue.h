@@ -5,7 +5,6 @@
 // once on the caller.
 #pragma once
 
-#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -105,23 +104,8 @@ private:
     struct alignas(64) Held {  // a line each: the API thread writes one while the render thread reads another
         bool input = false;     // a stream or the indices hold a buffer
         bool palettes = false;  // a stage holds a palette copy
-        int16_t prepared = -1;  // the m_prepared entry holding the draw's front end, if the API thread made it
     };
     std::vector<Held> m_held;  // kCapacity entries when deferred
-
-    // Small draws' front ends, made on the API thread when it commits them
-    // (Renderer::prepare): the render thread, which renders one merged draw
-    // in the time the API thread freezes the next ten, is then left the
-    // tiles only. A few entries, used in turn, so that they stay in cache:
-    // entry e is the API thread's again once the render thread has rendered
-    // the draw that used it (m_preparedFor[e]: that draw's index + 1), which
-    // the API thread waits for (then for half the entries at once).
-    static constexpr unsigned kPrepared = 32;
-    int16_t prepare(uint64_t index);
-    std::unique_ptr<Renderer> m_apiRenderer;          // when deferred: the API thread's, for prepare() only
-    std::vector<Renderer::Part> m_prepared;           // kPrepared entries when deferred
-    std::array<uint64_t, kPrepared> m_preparedFor{};  // API thread
-    unsigned m_preparedNext = 0;                      // API thread
     std::vector<std::unique_ptr<uint8_t[]>> m_copies;  // beside each slot, made on first use
 
     // The hand-over's counters, each on its own cache line with what only its
