@@ -95,27 +95,58 @@ void prepareBlended(IDirect3DDevice8* device, DWORD shade, DWORD cull) {
     ASSERT_EQ(device->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff203040, 1.0f, 0), D3D_OK);
 }
 
-// The draws, switching between two textures every `run` draws; `apart`: the
-// texture factor changed before every draw, so that none merges.
+// The device, the two textures and the state changes every rendering below
+// makes: the texture switched every `run` draws; `apart`: the texture factor
+// changed before every draw as well, so that none merges.
+class SwitchingScene {
+public:
+    SwitchingScene(unsigned run, bool apart, DWORD shade, DWORD cull)
+        : m_device(support::DeviceOptions{.width = 128, .height = 96}), m_run(run), m_apart(apart) {
+        EXPECT_TRUE(m_device);
+        if (!m_device) return;
+        prepareBlended(m_device.get(), shade, cull);
+        m_textures[0] = makeTexture(m_device.get(), 0);
+        m_textures[1] = makeTexture(m_device.get(), 0x11);
+    }
+    ~SwitchingScene() {
+        for (IDirect3DTexture8* t : m_textures)
+            if (t) t->Release();
+    }
+    explicit operator bool() const { return bool(m_device); }
+    IDirect3DDevice8* device() { return m_device.get(); }
+
+    void beforeDraw(size_t k) {
+        if (k % m_run == 0) {
+            EXPECT_EQ(m_device->SetTexture(0, m_textures[(k / m_run) % 2]), D3D_OK);
+        }
+        if (m_apart) {
+            EXPECT_EQ(m_device->SetRenderState(D3DRS_TEXTUREFACTOR, DWORD(k)), D3D_OK);
+        }
+    }
+    png::Image image() {
+        png::Image image = support::renderTargetImage(m_device.get());
+        EXPECT_EQ(m_device->SetTexture(0, nullptr), D3D_OK);
+        return image;
+    }
+
+private:
+    support::TestDevice m_device;
+    unsigned m_run;
+    bool m_apart;
+    IDirect3DTexture8* m_textures[2] = {};
+};
+
+// The draws, each by DrawPrimitiveUP.
 png::Image render(const std::vector<Draw>& draws, unsigned run, bool apart, DWORD shade, DWORD cull) {
-    support::TestDevice device(support::DeviceOptions{.width = 128, .height = 96});
-    EXPECT_TRUE(device);
-    if (!device) return {};
-    prepareBlended(device.get(), shade, cull);
-    IDirect3DTexture8* textures[2] = {makeTexture(device.get(), 0), makeTexture(device.get(), 0x11)};
+    SwitchingScene scene(run, apart, shade, cull);
+    if (!scene) return {};
+    IDirect3DDevice8* device = scene.device();
     for (size_t k = 0; k < draws.size(); ++k) {
-        if (k % run == 0) {
-            EXPECT_EQ(device->SetTexture(0, textures[(k / run) % 2]), D3D_OK);
-        }
-        if (apart) {
-            EXPECT_EQ(device->SetRenderState(D3DRS_TEXTUREFACTOR, DWORD(k)), D3D_OK);
-        }
+        scene.beforeDraw(k);
         const Draw& d = draws[k];
         EXPECT_EQ(device->DrawPrimitiveUP(d.type, d.primitives, d.vertices.data(), sizeof(TexVertex)), D3D_OK);
     }
-    png::Image image = support::renderTargetImage(device.get());
-    EXPECT_EQ(device->SetTexture(0, nullptr), D3D_OK);
-    for (IDirect3DTexture8* t : textures) t->Release();
+    png::Image image = scene.image();
     return image;
 }
 
@@ -124,10 +155,9 @@ png::Image render(const std::vector<Draw>& draws, unsigned run, bool apart, DWOR
 // (they do not: the vertices between would join the clip codes).
 png::Image renderFromBuffer(const std::vector<Draw>& draws, unsigned run, bool apart, DWORD shade, DWORD cull,
                             unsigned gap) {
-    support::TestDevice device(support::DeviceOptions{.width = 128, .height = 96});
-    EXPECT_TRUE(device);
-    if (!device) return {};
-    prepareBlended(device.get(), shade, cull);
+    SwitchingScene scene(run, apart, shade, cull);
+    if (!scene) return {};
+    IDirect3DDevice8* device = scene.device();
     std::vector<TexVertex> all;
     std::vector<UINT> starts;
     for (const Draw& d : draws) {
@@ -144,20 +174,12 @@ png::Image renderFromBuffer(const std::vector<Draw>& draws, unsigned run, bool a
     std::copy(all.begin(), all.end(), reinterpret_cast<TexVertex*>(bytes));
     EXPECT_EQ(vb->Unlock(), D3D_OK);
     EXPECT_EQ(device->SetStreamSource(0, vb, sizeof(TexVertex)), D3D_OK);
-    IDirect3DTexture8* textures[2] = {makeTexture(device.get(), 0), makeTexture(device.get(), 0x11)};
     for (size_t k = 0; k < draws.size(); ++k) {
-        if (k % run == 0) {
-            EXPECT_EQ(device->SetTexture(0, textures[(k / run) % 2]), D3D_OK);
-        }
-        if (apart) {
-            EXPECT_EQ(device->SetRenderState(D3DRS_TEXTUREFACTOR, DWORD(k)), D3D_OK);
-        }
+        scene.beforeDraw(k);
         EXPECT_EQ(device->DrawPrimitive(draws[k].type, starts[k], draws[k].primitives), D3D_OK);
     }
-    png::Image image = support::renderTargetImage(device.get());
-    EXPECT_EQ(device->SetTexture(0, nullptr), D3D_OK);
+    png::Image image = scene.image();
     EXPECT_EQ(device->SetStreamSource(0, nullptr, 0), D3D_OK);
-    for (IDirect3DTexture8* t : textures) t->Release();
     vb->Release();
     return image;
 }
@@ -168,18 +190,11 @@ png::Image renderFromBuffer(const std::vector<Draw>& draws, unsigned run, bool a
 // points past its range (its last triangle is dropped, and it merges with nothing).
 png::Image renderIndexedUp(const std::vector<Draw>& draws, unsigned run, bool apart, DWORD shade, DWORD cull,
                            unsigned badEvery) {
-    support::TestDevice device(support::DeviceOptions{.width = 128, .height = 96});
-    EXPECT_TRUE(device);
-    if (!device) return {};
-    prepareBlended(device.get(), shade, cull);
-    IDirect3DTexture8* textures[2] = {makeTexture(device.get(), 0), makeTexture(device.get(), 0x11)};
+    SwitchingScene scene(run, apart, shade, cull);
+    if (!scene) return {};
+    IDirect3DDevice8* device = scene.device();
     for (size_t k = 0; k < draws.size(); ++k) {
-        if (k % run == 0) {
-            EXPECT_EQ(device->SetTexture(0, textures[(k / run) % 2]), D3D_OK);
-        }
-        if (apart) {
-            EXPECT_EQ(device->SetRenderState(D3DRS_TEXTUREFACTOR, DWORD(k)), D3D_OK);
-        }
+        scene.beforeDraw(k);
         const Draw& d = draws[k];
         const UINT n = UINT(d.vertices.size());
         std::vector<TexVertex> stored(2, TexVertex{0, 0, 0.5f, 1, 0xffffffff, 0, 0});
@@ -192,9 +207,7 @@ png::Image renderIndexedUp(const std::vector<Draw>& draws, unsigned run, bool ap
                                                  stored.data(), sizeof(TexVertex)),
                   D3D_OK);
     }
-    png::Image image = support::renderTargetImage(device.get());
-    EXPECT_EQ(device->SetTexture(0, nullptr), D3D_OK);
-    for (IDirect3DTexture8* t : textures) t->Release();
+    png::Image image = scene.image();
     return image;
 }
 

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "pipeline/output/output_stage.h"
+#include "pipeline/raster/coverage_small_triangle.h"
 #include "pipeline/pixel/texture_sampler.h"
 
 namespace d3d8cpu::pipeline::kernels {
@@ -253,24 +254,10 @@ bool quadShading(const PixelState& pixel, FusedQuadShading& q, FusedTexture& alp
 }
 
 // Set-up's coverage bits of p (PrimitiveSetup::smallCoverage) inside r, as
-// FusedTriangle::coverage: first in rows of 8 bits from the even corner of
-// p's bounds (as forEachSmallTriangleQuad), then moved to r's.
+// FusedTriangle::coverage: rows of 8 bits from r's even corner.
 uint64_t smallPixels(const raster::PrimitiveSetup& p, const PixelRect& r) {
-    using raster::kSmallSide;
-    const int32_t ax = p.bounds.left & ~1, ay = p.bounds.top & ~1;
-    const int32_t ox = p.bounds.left - ax, oy = p.bounds.top - ay;
-    constexpr uint32_t kRow = (1u << kSmallSide) - 1;
-    uint64_t pixels = 0;
-    for (int32_t row = 0; row < kSmallSide; ++row) {
-        pixels |= uint64_t((p.smallCoverage >> (kSmallSide * row)) & kRow) << (8 * (row + oy) + ox);
-    }
-    if (r.left != p.bounds.left || r.top != p.bounds.top || r.right != p.bounds.right || r.bottom != p.bounds.bottom) {
-        // A tile's share of the bounds: columns [left, right) of rows [top, bottom).
-        const uint64_t columns = ((1u << (r.right - ax)) - 1) & ~((1u << (r.left - ax)) - 1);
-        const uint64_t rows = ((uint64_t(1) << (8 * (r.bottom - ay))) - 1) & ~((uint64_t(1) << (8 * (r.top - ay))) - 1);
-        pixels &= columns * 0x0101010101010101u & rows;
-    }
-    return pixels >> (8 * ((r.top & ~1) - ay) + ((r.left & ~1) - ax));
+    const raster::SmallCoverageRows c = raster::smallCoverageRows(p, r);
+    return c.pixels >> (8 * ((r.top & ~1) - c.ay) + ((r.left & ~1) - c.ax));
 }
 
 }  // namespace
