@@ -2,6 +2,7 @@
 // the slot's copy, and the merged draw's input written once at the end.
 #include "api/draw_merge.h"
 
+#include <array>
 #include <cstring>
 
 #include "pipeline/scene/draw_queue.h"
@@ -11,6 +12,19 @@ namespace d3d8cpu::api {
 namespace {
 
 size_t indexOffset(size_t vertexBytes) { return (vertexBytes + 15) & ~size_t(15); }
+
+// Triangle i's corners as positions in its draw's vertex sequence, the
+// provoking vertex first, as primitive assembly takes them
+// (primitive_assembly.cpp): strips' odd triangles (i, i+2, i+1) keep their
+// winding; fans (i+1, i+2, 0).
+std::array<uint32_t, 3> triangleCorners(D3DPRIMITIVETYPE type, uint32_t i) {
+    if (type == D3DPT_TRIANGLESTRIP) {
+        const uint32_t odd = i & 1;
+        return {i, i + 1 + odd, i + 2 - odd};
+    }
+    if (type == D3DPT_TRIANGLEFAN) return {i + 1, i + 2, 0};
+    return {3 * i, 3 * i + 1, 3 * i + 2};
+}
 
 }  // namespace
 
@@ -75,16 +89,8 @@ bool DrawMerge::addUserIndices(const DrawRequest& request, uint32_t base) {
         sequence[k] = uint16_t(base + (index - request.firstVertex));
     }
     uint16_t* out = m_indices.data() + m_indexCount;
-    // As primitive assembly walks them (primitive_assembly.cpp).
-    for (uint32_t i = 0; i < primitives; ++i, out += 3) {
-        const bool odd = i & 1;
-        const uint32_t a = fan ? i + 1 : strip ? i : 3 * i;
-        const uint32_t b = fan ? i + 2 : strip ? i + 1 + odd : 3 * i + 1;
-        const uint32_t c = fan ? 0 : strip ? i + 2 - odd : 3 * i + 2;
-        out[0] = sequence[a];
-        out[1] = sequence[b];
-        out[2] = sequence[c];
-    }
+    for (uint32_t i = 0; i < primitives; ++i)
+        for (const uint32_t corner : triangleCorners(request.primitiveType, i)) *out++ = sequence[corner];
     m_indexCount += primitives * 3;
     return true;
 }
@@ -92,24 +98,8 @@ bool DrawMerge::addUserIndices(const DrawRequest& request, uint32_t base) {
 bool DrawMerge::addIndices(D3DPRIMITIVETYPE type, UINT primitives, uint32_t base) {
     if (m_indexCount + uint64_t(primitives) * 3 > kMaxIndices) return false;
     uint16_t* out = m_indices.data() + m_indexCount;
-    const auto b = uint16_t(base);
-    // As primitive assembly walks them (primitive_assembly.cpp).
-    if (type == D3DPT_TRIANGLESTRIP) {
-        for (uint16_t i = 0; i < primitives; ++i, out += 3) {
-            const bool odd = i & 1;
-            out[0] = uint16_t(b + i);
-            out[1] = uint16_t(b + i + 1 + odd);
-            out[2] = uint16_t(b + i + 2 - odd);
-        }
-    } else if (type == D3DPT_TRIANGLEFAN) {
-        for (uint16_t i = 0; i < primitives; ++i, out += 3) {
-            out[0] = uint16_t(b + i + 1);
-            out[1] = uint16_t(b + i + 2);
-            out[2] = b;
-        }
-    } else {
-        for (uint16_t i = 0; i < primitives * 3; ++i) out[i] = uint16_t(b + i);
-    }
+    for (uint32_t i = 0; i < primitives; ++i)
+        for (const uint32_t corner : triangleCorners(type, i)) *out++ = uint16_t(base + corner);
     m_indexCount += primitives * 3;
     return true;
 }
