@@ -239,6 +239,11 @@ public:
     // queued draw may use (locks, copies, Clear, Present, ...; see
     // ARCHITECTURE.md, "Threads and the front end").
     void flushRendering();
+    // Calls rows(context, first, end) over bands that partition rows
+    // [0, count), each band a target tile row on the thread that renders the
+    // tiles in it (Renderer::forEachBand); one band before the first draw.
+    // Only after flushRendering(), before the next draw.
+    void forEachRenderBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end), void* context);
     // D3DCREATE_PUREDEVICE: the Get* calls that return state are refused.
     bool isPure() const { return (m_creation.BehaviorFlags & D3DCREATE_PUREDEVICE) != 0; }
 

@@ -107,4 +107,12 @@ void Device::flushRendering() {
     m_renderer->finish().applyTo(m_state.clipStatus.ClipUnion, m_state.clipStatus.ClipIntersection);
 }
 
+void Device::forEachRenderBand(uint32_t count, void (*rows)(void* context, uint32_t first, uint32_t end),
+                               void* context) {
+    if (m_renderer)
+        m_renderer->forEachBand(count, rows, context);
+    else
+        rows(context, 0, count);
+}
+
 }  // namespace d3d8cpu::api

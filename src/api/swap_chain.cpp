@@ -123,7 +123,13 @@ HRESULT SwapChain::present(const char* method, const RECT* src_rect, const RECT*
     }
     const present::Frame frame{&first.formatInfo(), shown.bits(), shown.pitch, first.desc().Width,
                                first.desc().Height};
-    m_backend->present(frame, source, destination, gammaTables(gamma), dst_window_override);
+    // Converted on the renderer's threads, each row on the core that rendered it.
+    present::RowBands bands;
+    bands.owner = &m_device;
+    bands.split = [](void* device, uint32_t count, present::RowBands::Rows rows, void* context) {
+        static_cast<Device*>(device)->forEachRenderBand(count, rows, context);
+    };
+    m_backend->present(frame, source, destination, gammaTables(gamma), dst_window_override, bands);
     return D3D_OK;
 }
 

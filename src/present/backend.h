@@ -38,6 +38,23 @@ struct Frame {
     uint32_t width, height;
 };
 
+// Splits rows [0, count) into bands, perhaps run at once on several threads.
+// The swap chain passes the renderer's (each band on the thread that renders
+// the target's tiles in it), so that converting a frame neither runs on one
+// thread alone nor moves the rendered lines to another core.
+struct RowBands {
+    using Rows = void (*)(void* context, uint32_t first, uint32_t end);
+    void (*split)(void* owner, uint32_t count, Rows rows, void* context) = nullptr;  // null: one band
+    void* owner = nullptr;
+
+    void forEach(uint32_t count, Rows rows, void* context) const {
+        if (split)
+            split(owner, count, rows, context);
+        else
+            rows(context, 0, count);
+    }
+};
+
 class Backend {
 public:
     virtual ~Backend() = default;
@@ -47,9 +64,10 @@ public:
     virtual Size clientSize() const = 0;
     // Shows `source` of `frame` in `destination` (client coordinates, clipped
     // to the client area), through `gamma`. `windowOverride` is Present's
-    // hDestWindowOverride (null: the chain's own window).
+    // hDestWindowOverride (null: the chain's own window). Rows may be
+    // converted in `bands`.
     virtual void present(const Frame& frame, const Rect& source, const Rect& destination, const GammaTables& gamma,
-                         void* windowOverride) = 0;
+                         void* windowOverride, const RowBands& bands) = 0;
     // The front buffer as the user sees it: the desktop of `width` x `height`
     // pixels as 0xFFRRGGBB rows `stride` pixels apart, the client area at the
     // window's position.

@@ -44,7 +44,7 @@ Rect intersect(const Rect& a, const Rect& b) {
 }  // namespace
 
 void blitFrame(const Frame& frame, const Rect& source, uint32_t* dst, size_t dstStride, const Rect& destination,
-               const Rect& clip, const GammaTables& gamma, std::vector<uint32_t>& row) {
+               const Rect& clip, const GammaTables& gamma, const RowBands& bands, std::vector<uint32_t>& row) {
     const Rect src = intersect(source, Rect{0, 0, int32_t(frame.width), int32_t(frame.height)});
     const Rect out = intersect(destination, clip);
     if (src.width() <= 0 || src.height() <= 0 || out.width() <= 0 || out.height() <= 0) return;
@@ -52,13 +52,22 @@ void blitFrame(const Frame& frame, const Rect& source, uint32_t* dst, size_t dst
 
     const bool unscaled = src.width() == destination.width() && src.height() == destination.height();
     if (unscaled) {
-        for (int32_t y = out.top; y < out.bottom; ++y) {
-            uint32_t* line = dst + size_t(y) * dstStride + out.left;
-            const uint32_t sy = uint32_t(src.top + (y - destination.top));
-            const uint32_t sx = uint32_t(src.left + (out.left - destination.left));
-            decodeOpaque(frame, sx, sy, uint32_t(out.width()), line);
-            if (!gamma.identity) applyGamma(line, uint32_t(out.width()), gamma);
-        }
+        // Bands of rows [0, out.bottom), those above out.top skipped: with the
+        // frame shown where it was rendered (the usual case) band b is the
+        // target's tile row b, converted by the thread that rendered it.
+        auto rows = [&](uint32_t first, uint32_t end) {
+            for (int32_t y = std::max(int32_t(first), out.top); y < int32_t(end); ++y) {
+                uint32_t* line = dst + size_t(y) * dstStride + out.left;
+                const uint32_t sy = uint32_t(src.top + (y - destination.top));
+                const uint32_t sx = uint32_t(src.left + (out.left - destination.left));
+                decodeOpaque(frame, sx, sy, uint32_t(out.width()), line);
+                if (!gamma.identity) applyGamma(line, uint32_t(out.width()), gamma);
+            }
+        };
+        using BandRows = decltype(rows);
+        bands.forEach(
+            uint32_t(out.bottom), [](void* context, uint32_t first, uint32_t end) { (*static_cast<BandRows*>(context))(first, end); },
+            &rows);
         return;
     }
     row.resize(size_t(src.width()));

@@ -13,8 +13,10 @@ namespace d3d8cpu::present {
 
 // Writes `destination` (clipped to `clip`) of a `dstStride`-pixel image at
 // `dst` from `source` of `frame` (clipped to the frame; nearest-neighbour
-// when the sizes differ). `row` is scratch memory, reused between calls.
+// when the sizes differ). Unstretched frames are converted in `bands` of
+// destination rows (every row written once, so the bits do not depend on
+// the bands). `row` is scratch memory, reused between calls.
 void blitFrame(const Frame& frame, const Rect& source, uint32_t* dst, size_t dstStride, const Rect& destination,
-               const Rect& clip, const GammaTables& gamma, std::vector<uint32_t>& row);
+               const Rect& clip, const GammaTables& gamma, const RowBands& bands, std::vector<uint32_t>& row);
 
 }  // namespace d3d8cpu::present

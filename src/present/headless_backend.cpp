@@ -16,12 +16,12 @@ HeadlessBackend::HeadlessBackend(Size client, Size desktop)
     : m_client(client), m_desktop(desktop), m_screen(size_t(desktop.width) * desktop.height, kBlack) {}
 
 void HeadlessBackend::present(const Frame& frame, const Rect& source, const Rect& destination,
-                              const GammaTables& gamma, void* windowOverride) {
+                              const GammaTables& gamma, void* windowOverride, const RowBands& bands) {
     // Without windows there is nowhere else to show a frame.
     (void)windowOverride;
     const Rect client{0, 0, int32_t(std::min(m_client.width, m_desktop.width)),
                       int32_t(std::min(m_client.height, m_desktop.height))};
-    blitFrame(frame, source, m_screen.data(), m_desktop.width, destination, client, gamma, m_row);
+    blitFrame(frame, source, m_screen.data(), m_desktop.width, destination, client, gamma, bands, m_row);
 }
 
 void HeadlessBackend::readFrontBuffer(uint32_t* pixels, uint32_t width, uint32_t height, size_t stride) const {

@@ -17,7 +17,7 @@ public:
 
     Size clientSize() const override { return m_client; }
     void present(const Frame& frame, const Rect& source, const Rect& destination, const GammaTables& gamma,
-                 void* windowOverride) override;
+                 void* windowOverride, const RowBands& bands) override;
     void readFrontBuffer(uint32_t* pixels, uint32_t width, uint32_t height, size_t stride) const override;
 
 private:

@@ -10,6 +10,7 @@
 
 #include "color_compare.h"
 #include "readback.h"
+#include "scoped_thread_count.h"
 #include "test_device.h"
 
 namespace {
@@ -190,6 +191,65 @@ TEST(Present, AppliesTheGammaRamp) {
     FrontBuffer front(device.get());
     EXPECT_EQ(front.at(3, 3), 0xff000000u | (255u - 0x20) << 16 | (0xc0u / 2) << 8 | 0x40u);
     EXPECT_EQ(renderTargetPixel(device.get(), 3, 3), 0xff20c040u);
+}
+
+// Every row is converted once whatever bands the renderer's threads split
+// the rows into (swap_chain.cpp converts each tile row on the thread that
+// rendered it): a back buffer of all different pixels, after a draw (so the
+// renderer and its threads exist), shown 5 pixels right and 70 down (the
+// bands start above the frame, and one band holds rows of two tile rows of
+// the frame), through a ramp, on devices of 1, 2 and 8 threads.
+TEST(Present, EveryRowConvertedWhateverTheThreads) {
+    constexpr UINT kWidth = 200, kHeight = 330;
+    constexpr LONG kRight = 5, kDown = 70;
+    auto pattern = [](UINT x, UINT y) { return 0x5a000000u | (x & 0xff) << 16 | (y & 0xff) << 8 | ((x * 7 + y * 13) & 0xff); };
+    D3DGAMMARAMP ramp;
+    for (unsigned i = 0; i < 256; ++i) {
+        ramp.red[i] = WORD((255 - i) * 257);
+        ramp.green[i] = WORD(((i * 5) & 0xff) << 8);
+        ramp.blue[i] = WORD(i * 257);
+    }
+    auto shown = [&](uint32_t c) {
+        return 0xff000000u | uint32_t(ramp.red[(c >> 16) & 0xff] >> 8) << 16 |
+               uint32_t(ramp.green[(c >> 8) & 0xff] >> 8) << 8 | uint32_t(ramp.blue[c & 0xff] >> 8);
+    };
+    for (unsigned threads : {1u, 2u, 8u}) {
+        SCOPED_TRACE(threads);
+        ScopedThreadCount count(threads);
+        D3D8CPU_DEVICE(device, DeviceOptions{.width = kWidth, .height = kHeight,
+                                             .presentFlags = D3DPRESENTFLAG_LOCKABLE_BACKBUFFER});
+        struct Vertex {
+            float x, y, z, rhw;
+            D3DCOLOR colour;
+        };
+        const Vertex triangle[3] = {{0, 0, 0.5f, 1, 0xffffffff}, {8, 0, 0.5f, 1, 0xffffffff}, {0, 8, 0.5f, 1, 0xffffffff}};
+        ASSERT_EQ(device->SetVertexShader(D3DFVF_XYZRHW | D3DFVF_DIFFUSE), D3D_OK);
+        ASSERT_EQ(device->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, triangle, sizeof(Vertex)), D3D_OK);
+        IDirect3DSurface8* back = nullptr;
+        ASSERT_EQ(device->GetBackBuffer(0, D3DBACKBUFFER_TYPE_MONO, &back), D3D_OK);
+        D3DLOCKED_RECT locked{};
+        ASSERT_EQ(back->LockRect(&locked, nullptr, 0), D3D_OK);
+        for (UINT y = 0; y < kHeight; ++y)
+            for (UINT x = 0; x < kWidth; ++x)
+                reinterpret_cast<uint32_t*>(static_cast<uint8_t*>(locked.pBits) + y * locked.Pitch)[x] = pattern(x, y);
+        ASSERT_EQ(back->UnlockRect(), D3D_OK);
+        back->Release();
+        device->SetGammaRamp(D3DSGR_NO_CALIBRATION, &ramp);
+        const RECT source = {0, 0, kWidth, kHeight};
+        const RECT destination = {kRight, kDown, LONG(kWidth) + kRight, LONG(kHeight) + kDown};
+        ASSERT_EQ(device->Present(&source, &destination, nullptr, nullptr), D3D_OK);
+        FrontBuffer front(device.get());
+        unsigned wrong = 0;
+        for (UINT y = 0; y < kHeight + kDown + 2; ++y)
+            for (UINT x = 0; x < kWidth + kRight + 2; ++x) {
+                const bool inFrame = x >= UINT(kRight) && y >= UINT(kDown) && x < kWidth && y < kHeight;
+                const uint32_t expected = inFrame ? shown(pattern(x - kRight, y - kDown)) : kBlack;
+                if (front.at(x, y) != expected && ++wrong <= 3)
+                    ADD_FAILURE() << "(" << x << ", " << y << "): " << std::hex << front.at(x, y) << " expected "
+                                  << expected;
+            }
+        EXPECT_EQ(wrong, 0u);
+    }
 }
 
 // A 16-bit back buffer (fullscreen in a 16-bit mode: windowed chains take
