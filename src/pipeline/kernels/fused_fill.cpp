@@ -369,7 +369,62 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
         const TextureStage& stage = draw.pixel.stages[0];
         f.prepareAlphaQuads(stage.texture->level(0, levelRange(stage).first));
     }
+    f.assignSlots();
     return chosen;
+}
+
+void FusedFill::assignSlots() {
+    const bool quads = m_quadKernels.affine != nullptr;
+    auto attribute = [](int16_t k) { return uint16_t(raster::kFirstAttributePlane + k); };
+    // Unread planes take the depth plane (always there).
+    std::fill(std::begin(m_slots), std::end(m_slots), uint16_t(raster::kDepthPlane));
+    m_direct = true;
+    // A smooth plane, or a flat one (set-up writes {value, 0, 0}, what the
+    // kernels read for it); neither: a constant, so the copy.
+    auto assign = [&](unsigned slot, int16_t smooth, int16_t flat, bool& isSmooth) {
+        isSmooth = smooth >= 0;
+        if (smooth >= 0 || flat >= 0) {
+            m_slots[slot] = attribute(smooth >= 0 ? smooth : flat);
+        } else {
+            m_direct = false;
+        }
+    };
+    for (unsigned ch = 0; ch < 4; ++ch) assign(kSlotDiffuse + ch, m_smoothPlane[ch], m_flatPlane[ch], m_smooth[ch]);
+    m_slots[kSlotRhw] = raster::kRhwPlane;
+    m_slots[kSlotDepth] = raster::kDepthPlane;
+    for (unsigned uv = 0; uv < 2; ++uv) {
+        if (m_uvPlane[uv] >= 0) m_slots[kSlotU + uv] = attribute(m_uvPlane[uv]);
+        if (quads && m_quadShading.secondStage) m_slots[kSlotU1 + uv] = attribute(m_uv1Plane[uv]);
+    }
+    for (unsigned ch = 0; quads && m_quadShading.specular && ch < 3; ++ch) {
+        assign(kSlotSpecular + ch, m_specularPlane[ch], m_specularFlat[ch], m_specularSmooth[ch]);
+    }
+    if (quads && m_quadShading.fog) assign(kSlotFog, m_fogPlane, m_fogFlat, m_fogSmooth);
+    if (!m_direct) {
+        for (unsigned k = 0; k < kSlotCount; ++k) m_slots[k] = uint16_t(k);
+    }
+}
+
+// The planes of an m_direct == false draw, slot by slot.
+void FusedFill::copyPlanes(const raster::Plane* planes, bool quads, FusedPlane* out) const {
+    const raster::Plane* attributes = planes + raster::kFirstAttributePlane;
+    // Absent diffuse reads white, absent specular 0, absent fog 1
+    // (fillBatchDefaults).
+    auto plane = [&](int16_t smooth, int16_t flat, float absent) {
+        if (smooth >= 0) return attributes[smooth];
+        return FusedPlane{flat >= 0 ? attributes[flat].a : absent, 0.0f, 0.0f};
+    };
+    for (unsigned ch = 0; ch < 4; ++ch) out[kSlotDiffuse + ch] = plane(m_smoothPlane[ch], m_flatPlane[ch], 1.0f);
+    out[kSlotRhw] = planes[raster::kRhwPlane];
+    out[kSlotDepth] = planes[raster::kDepthPlane];
+    for (unsigned uv = 0; uv < 2; ++uv) out[kSlotU + uv] = attributes[m_uvPlane[uv] >= 0 ? m_uvPlane[uv] : 0];
+    if (!quads) return;
+    // Only what the shading reads.
+    for (unsigned uv = 0; m_quadShading.secondStage && uv < 2; ++uv) out[kSlotU1 + uv] = attributes[m_uv1Plane[uv]];
+    for (unsigned ch = 0; m_quadShading.specular && ch < 3; ++ch) {
+        out[kSlotSpecular + ch] = plane(m_specularPlane[ch], m_specularFlat[ch], 0.0f);
+    }
+    if (m_quadShading.fog) out[kSlotFog] = plane(m_fogPlane, m_fogFlat, 1.0f);
 }
 
 // A bilinear texture whose texels all have one colour (an alpha mask, say
@@ -493,47 +548,18 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     t.bottom = r.bottom;
     t.x0 = p.x0;
     t.y0 = p.y0;
-    const raster::Plane* attributes = planes + raster::kFirstAttributePlane;
-    for (unsigned ch = 0; ch < 4; ++ch) {
-        t.smooth[ch] = m_smoothPlane[ch] >= 0;
-        if (t.smooth[ch]) {
-            const raster::Plane& q = attributes[m_smoothPlane[ch]];
-            t.channel[ch] = FusedPlane{q.a, q.dadx, q.dady};
-        } else {
-            // Absent diffuse reads white (fillBatchDefaults).
-            t.channel[ch] = FusedPlane{m_flatPlane[ch] >= 0 ? attributes[m_flatPlane[ch]].a : 1.0f, 0.0f, 0.0f};
-        }
+    FusedPlane copy[kSlotCount];
+    if (m_direct) {
+        t.planes = planes;
+    } else {
+        copyPlanes(planes, !byRows, copy);
+        t.planes = copy;
     }
-    const raster::Plane& rhw = planes[raster::kRhwPlane];
-    t.rhw = FusedPlane{rhw.a, rhw.dadx, rhw.dady};
-    const raster::Plane& depth = planes[raster::kDepthPlane];
-    t.depth = FusedPlane{depth.a, depth.dadx, depth.dady};
-    for (unsigned uv = 0; uv < 2; ++uv) {
-        const raster::Plane& q = attributes[m_uvPlane[uv] >= 0 ? m_uvPlane[uv] : 0];
-        t.uv[uv] = FusedPlane{q.a, q.dadx, q.dady};
-    }
+    t.slots = m_slots;
+    std::memcpy(t.smooth, m_smooth, sizeof t.smooth);
     if (!byRows) {
-        // Only what the shading reads.
-        if (m_quadShading.secondStage) {
-            for (unsigned uv = 0; uv < 2; ++uv) {
-                const raster::Plane& q = attributes[m_uv1Plane[uv]];
-                t.uv1[uv] = FusedPlane{q.a, q.dadx, q.dady};
-            }
-        }
-        // Absent specular reads 0, absent fog 1 (fillBatchDefaults).
-        auto plane = [&](int16_t smooth, int16_t flat, float absent, FusedPlane& out, bool& isSmooth) {
-            isSmooth = smooth >= 0;
-            if (isSmooth) {
-                const raster::Plane& q = attributes[smooth];
-                out = FusedPlane{q.a, q.dadx, q.dady};
-            } else {
-                out = FusedPlane{flat >= 0 ? attributes[flat].a : absent, 0.0f, 0.0f};
-            }
-        };
-        for (unsigned ch = 0; m_quadShading.specular && ch < 3; ++ch) {
-            plane(m_specularPlane[ch], m_specularFlat[ch], 0.0f, t.specular[ch], t.specularSmooth[ch]);
-        }
-        if (m_quadShading.fog) plane(m_fogPlane, m_fogFlat, 1.0f, t.fog, t.fogSmooth);
+        std::memcpy(t.specularSmooth, m_specularSmooth, sizeof t.specularSmooth);
+        t.fogSmooth = m_fogSmooth;
         t.quads = &m_quadShading;
         t.left = r.left;
         t.right = r.right;

@@ -62,6 +62,8 @@ public:
 
 private:
     void prepareAlphaQuads(const TextureLevel& level);
+    void assignSlots();
+    void copyPlanes(const raster::Plane* planes, bool quads, FusedPlane* out) const;
 
     FusedTarget m_target{};
     FusedKernelPair m_kernels{};      // the row kernels, or none (quad kernels only)
@@ -78,6 +80,14 @@ private:
     int16_t m_specularPlane[3] = {-1, -1, -1};  // smooth planes, as m_smoothPlane
     int16_t m_specularFlat[3] = {-1, -1, -1};
     int16_t m_fogPlane = -1, m_fogFlat = -1;
+    // The kernels' planes (FusedTriangle::slots): set-up's, by index from the
+    // primitive's first plane when every plane the kernels read exists
+    // (m_direct); else a per-triangle copy (copyPlanes) with the constants of
+    // absent values, m_slots[k] = k. Copying showed as a third of the
+    // triangle's set-up in the textured scene.
+    uint16_t m_slots[kSlotCount] = {};
+    bool m_direct = false;
+    bool m_smooth[4] = {}, m_specularSmooth[3] = {}, m_fogSmooth = false;
     FusedQuadShading m_quadShading{};
     // Keep the sampled levels alive as long as the draw (they are the draw's).
     std::shared_ptr<const SampledTexture> m_texture, m_texture1;

@@ -356,8 +356,10 @@ template <bool kAlpha, FusedBlend B, FusedDepth D, bool kPerspective, FusedFilte
 void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const int32_t width = t.right - t.left;
     alignas(64) float column[kPlaneCount][kColumns];
-    const FusedPlane* planes[kPlaneCount] = {&t.channel[0], &t.channel[1], &t.channel[2], &t.channel[3],
-                                             &t.rhw,        &t.depth,      &t.uv[0],      &t.uv[1]};
+    // The columns' planes are kernel slots 0 to 7 (kSlotDiffuse to kSlotV).
+    static_assert(kSlotRhw == kRhwColumn && kSlotDepth == kDepthColumn && kSlotU == kUColumn && kSlotV == kVColumn);
+    const FusedPlane* planes[kPlaneCount];
+    for (unsigned p = 0; p < kPlaneCount; ++p) planes[p] = t.planes + t.slots[p];
     constexpr bool kTextured = F != FusedFilter::None;
     const bool used[kPlaneCount] = {true, true, true, true, kPerspective, D != FusedDepth::None, kTextured, kTextured};
     // Paired rows (below) read four columns from a row's first, so up to
@@ -387,7 +389,7 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
                              double(size);
             return b < 1.0e8;  // false for NaN
         };
-        bounded = within(t.uv[0], target.texture.width) && within(t.uv[1], target.texture.height);
+        bounded = within(*planes[kUColumn], target.texture.width) && within(*planes[kVColumn], target.texture.height);
     }
     Ints smooth[4];
     for (unsigned c = 0; c < 4; ++c) smooth[c] = splatI(t.smooth[c] ? -1 : 0);

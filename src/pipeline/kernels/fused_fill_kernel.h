@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "pipeline/pixel/sampler_fast_kernels.h"
+#include "pipeline/raster/plane.h"
 
 namespace d3d8cpu::pipeline::kernels {
 
@@ -28,10 +29,15 @@ enum class FusedFilter : uint8_t { None, Point, Linear, LinearAlpha };
 // The widest span of columns one kernel call covers (a tile's width).
 constexpr int32_t kFusedMaxColumns = 64;
 
-// q(px, py) = a + dadx * (px - x0) + dady * (py - y0), as raster::Plane.
-struct FusedPlane {
-    float a, dadx, dady;
-};
+// q(px, py) = a + dadx * (px - x0) + dady * (py - y0): set-up's planes,
+// read where set-up wrote them.
+using FusedPlane = raster::Plane;
+
+// The planes a kernel reads, as indices into FusedTriangle::planes through
+// FusedTriangle::slots: diffuse r, g, b, a, 1/w, depth, stage 0's u and v,
+// stage 1's u and v, specular r, g, b, fog.
+constexpr unsigned kSlotDiffuse = 0, kSlotRhw = 4, kSlotDepth = 5, kSlotU = 6, kSlotV = 7, kSlotU1 = 8, kSlotV1 = 9,
+                   kSlotSpecular = 10, kSlotFog = 13, kSlotCount = 14;
 
 struct FusedQuadShading;
 
@@ -49,18 +55,14 @@ struct FusedTriangle {
 
     int32_t left, top, right, bottom;  // right and bottom exclusive
     float x0, y0;                      // the planes' reference point
-    // Diffuse r, g, b, a; a channel that does not vary (flat shading, absent
-    // diffuse) is {value, 0, 0} with smooth false, never divided by w.
-    FusedPlane channel[4];
+    // Plane k of the kernel is planes[slots[k]] (set-up's planes of the
+    // primitive, indexed per draw, or a copy where a value is absent). A
+    // channel that does not vary (flat shading, absent diffuse) has the plane
+    // {value, 0, 0} and smooth false, never divided by w.
+    const FusedPlane* planes;
+    const uint16_t* slots;
     bool smooth[4];
-    FusedPlane rhw;    // used by the perspective kernel only
-    FusedPlane depth;  // used with a depth test only
-    FusedPlane uv[2];  // texture coordinates (over w in perspective), textured kernels only
-    // The quad kernels only: stage 1's coordinates, specular r, g, b and the
-    // fog factor; smooth as for the diffuse channels.
-    FusedPlane uv1[2];
-    FusedPlane specular[3];
-    FusedPlane fog;
+    // The quad kernels only: whether specular r, g, b and fog vary.
     bool specularSmooth[3];
     bool fogSmooth;
     const FusedQuadShading* quads;  // what the quad kernels shade

@@ -282,13 +282,16 @@ struct CompressTable {
 };
 constexpr CompressTable kCompress;
 
+// Plane `slot` (kSlotDiffuse...) of the triangle, where set-up wrote it.
+inline const FusedPlane& planeOf(const FusedTriangle& t, unsigned slot) { return t.planes[t.slots[slot]]; }
+
 template <bool kPerspective>
 struct Interpolation {
     __m256 fx, fy, w;
     Interpolation(const FusedTriangle& t, __m256i x, __m256i y)
         : fx(_mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0))),
           fy(_mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0))), w(_mm256_set1_ps(1.0f)) {
-        if constexpr (kPerspective) w = _mm256_div_ps(w, plane8(t.rhw, fx, fy));
+        if constexpr (kPerspective) w = _mm256_div_ps(w, plane8(planeOf(t, kSlotRhw), fx, fy));
     }
     __m256 operator()(const FusedPlane& p, bool smooth) const {
         const __m256 a = plane8(p, fx, fy);
@@ -307,19 +310,19 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     const Interpolation<kPerspective> attribute(t, x, y);
     __m256 c[4];
     __m256 tex[4];
-    sample(q.stage[0], queue.plan0, fraction0, attribute(t.uv[0], true), attribute(t.uv[1], true), tex);
+    sample(q.stage[0], queue.plan0, fraction0, attribute(planeOf(t, kSlotU), true), attribute(planeOf(t, kSlotV), true), tex);
     // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
     // alphas the alpha operation reads (saturated by the output).
-    for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
+    for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(planeOf(t, kSlotDiffuse + ch), t.smooth[ch])));
     // Alpha only where the output reads it (a blend, an alpha target).
     const bool alphaOut = q.blend != FusedBlend::Off || q.alphaTarget;
     c[3] = one;
     if (alphaOut) {
-        const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
+        const __m256 diffuseAlpha = attribute(planeOf(t, kSlotDiffuse + 3), t.smooth[3]);
         c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
     }
     if (q.secondStage) {
-        sample(q.stage[1], queue.plan1, fraction1, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
+        sample(q.stage[1], queue.plan1, fraction1, attribute(planeOf(t, kSlotU1), true), attribute(planeOf(t, kSlotV1), true), tex);
         for (unsigned ch = 0; ch < 3; ++ch) {
             const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
             c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
@@ -328,12 +331,12 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     if (q.specular) {
         // MINPS then MAXPS, as pixel_shading.cpp (NaN reads 1).
         for (unsigned ch = 0; ch < 3; ++ch) {
-            const __m256 sum = _mm256_add_ps(c[ch], attribute(t.specular[ch], t.specularSmooth[ch]));
+            const __m256 sum = _mm256_add_ps(c[ch], attribute(planeOf(t, kSlotSpecular + ch), t.specularSmooth[ch]));
             c[ch] = _mm256_max_ps(_mm256_min_ps(sum, one), _mm256_setzero_ps());
         }
     }
     if (q.fog) {
-        const __m256 k = sat8(attribute(t.fog, t.fogSmooth));
+        const __m256 k = sat8(attribute(planeOf(t, kSlotFog), t.fogSmooth));
         const __m256 rest = _mm256_sub_ps(one, k);
         for (unsigned ch = 0; ch < 3; ++ch) {
             c[ch] = _mm256_add_ps(_mm256_mul_ps(k, c[ch]), _mm256_mul_ps(rest, _mm256_set1_ps(q.fogColor[ch])));
@@ -409,14 +412,16 @@ struct QuadPair {
 // The plans of one stage for up to four pairs of quads: their lengths
 // packed two lanes per pair (quad 0's, quad 1's), so that one level of
 // detail and one plan choice serve eight quads.
+// always_inline (and fixedPlans): g++ 12 otherwise calls them out of line
+// since the planes are read through FusedTriangle::slots.
 template <bool kPerspective>
-inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const FusedPlane (&uv)[2], QuadPair* pairs,
+__attribute__((always_inline)) inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, unsigned uSlot, QuadPair* pairs,
                       unsigned count, unsigned stage) {
     auto plansOf = [&](unsigned i) { return stage == 0 ? pairs[i].p0 : pairs[i].p1; };
     __m256 packed = _mm256_set1_ps(1.0f);  // lanes of absent pairs: computed, not read
     for (unsigned i = 0; i < count; ++i) {
         const Interpolation<kPerspective> attribute(t, pairs[i].x, pairs[i].y);
-        const __m256 major = majorLengths(s, attribute(uv[0], true), attribute(uv[1], true));
+        const __m256 major = majorLengths(s, attribute(planeOf(t, uSlot), true), attribute(planeOf(t, uSlot + 1), true));
         // lane 0 to lane 2i, lane 4 to lane 2i + 1
         const __m256i to = _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4);
         const __m256 moved = _mm256_permutevar8x32_ps(major, to);
@@ -439,8 +444,8 @@ inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const 
 template <bool kPerspective>
 inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
     const FusedQuadShading& q = *t.quads;
-    if (q.stage[0].needsLod) planStage<kPerspective>(t, q.stage[0], t.uv, pairs, count, 0);
-    if (q.secondStage && q.stage[1].needsLod) planStage<kPerspective>(t, q.stage[1], t.uv1, pairs, count, 1);
+    if (q.stage[0].needsLod) planStage<kPerspective>(t, q.stage[0], kSlotU, pairs, count, 0);
+    if (q.secondStage && q.stage[1].needsLod) planStage<kPerspective>(t, q.stage[1], kSlotU1, pairs, count, 1);
 }
 
 // The plans that do not depend on the quad (no level of detail; stage 1
@@ -448,7 +453,7 @@ inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
 // of pairs, each plan's two fields were stored apart and read back as one,
 // a store-forwarding stall per pair.
 template <unsigned N>
-inline void fixedPlans(const FusedQuadShading& q, QuadPair (&pairs)[N]) {
+__attribute__((always_inline)) inline void fixedPlans(const FusedQuadShading& q, QuadPair (&pairs)[N]) {
     auto fixed = [](const FusedStageTexture& s) { return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear); };
     const Plan none{0, 0.0f};
     const bool lod0 = q.stage[0].needsLod, lod1 = q.secondStage && q.stage[1].needsLod;
@@ -590,7 +595,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
                 uint8_t* depthAt = depthRow + size_t(qx) * 4;
                 const __m256i stored = load2(depthAt, target.depthPitch, inRect);
-                const __m256i z = quantizeDepth24(plane8(t.depth, fx, fy));
+                const __m256i z = quantizeDepth24(plane8(planeOf(t, kSlotDepth), fx, fy));
                 const __m256i s = _mm256_srli_epi32(stored, 8);
                 const __m256i zPass = D == FusedDepth::Less || D == FusedDepth::LessNoWrite
                                           ? _mm256_cmpgt_epi32(s, z)

@@ -15,7 +15,9 @@
 namespace d3d8cpu::pipeline::fast {
 namespace {
 
-inline __m256i floor8(__m256 x) {
+// always_inline here and below: the quad kernels call them per 8 pixels,
+// and g++ 12 left them out of line there once the callers grew.
+__attribute__((always_inline)) inline __m256i floor8(__m256 x) {
     x = _mm256_max_ps(x, _mm256_set1_ps(-1.0e9f));
     x = _mm256_min_ps(x, _mm256_set1_ps(1.0e9f));
     const __m256i i = _mm256_cvttps_epi32(x);
@@ -45,7 +47,7 @@ inline __m256i address8(__m256i index, int32_t size, int32_t mask) {
 }
 
 template <bool Opaque>
-inline void fetch8(const Level& l, __m256i x, __m256i y, __m256* c) {
+__attribute__((always_inline)) inline void fetch8(const Level& l, __m256i x, __m256i y, __m256* c) {
     const __m256i offset = _mm256_add_epi32(_mm256_mullo_epi32(y, _mm256_set1_epi32(int32_t(l.pitch))),
                                             _mm256_slli_epi32(x, 2));
     const __m256i t = _mm256_i32gather_epi32(reinterpret_cast<const int*>(l.bits), offset, 1);

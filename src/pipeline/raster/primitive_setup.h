@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pipeline/raster/fixed_point.h"
+#include "pipeline/raster/plane.h"
 #include "pipeline/raster/raster_state.h"
 
 namespace d3d8cpu::pipeline::raster {
@@ -49,11 +50,6 @@ struct FixedRect {
 constexpr int32_t kSmallSide = 4;
 
 enum class PrimitiveKind : uint8_t { Triangle, Line, Rectangle };
-
-// q(px, py) = a + dadx * (px - x0) + dady * (py - y0).
-struct Plane {
-    float a, dadx, dady;
-};
 
 struct PrimitiveSetup {
     PrimitiveKind kind;
