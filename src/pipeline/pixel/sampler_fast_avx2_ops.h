@@ -78,17 +78,19 @@ __attribute__((always_inline)) inline void filter8(const Level& l, bool linear, 
     const __m256i x1 = address8<ClampU>(_mm256_add_epi32(ix, one), l.width, l.maskU);
     const __m256i y0 = address8<ClampV>(iy, l.height, l.maskV);
     const __m256i y1 = address8<ClampV>(_mm256_add_epi32(iy, one), l.height, l.maskV);
-    __m256 t00[4], t10[4], t01[4], t11[4];
-    fetch8<Opaque>(l, x0, y0, t00);
-    fetch8<Opaque>(l, x1, y0, t10);
-    fetch8<Opaque>(l, x0, y1, t01);
-    fetch8<Opaque>(l, x1, y1, t11);
+    // Row by row (the same lerps): with the four texels' channels live at
+    // once, g++ (no pre-allocation scheduling on x86) spilled them.
     // Opaque: alpha is 255 at every texel, and so is its blend (the weights
     // are finite, in [0, 1]): not computed.
-    for (unsigned k = 0; k < (Opaque ? 3u : 4u); ++k) {
-        c[k] = lerp8(lerp8(t00[k], t10[k], tx), lerp8(t01[k], t11[k], tx), ty);
-    }
-    if constexpr (Opaque) c[3] = t00[3];
+    constexpr unsigned kChannels = Opaque ? 3u : 4u;
+    __m256 t0[4], t1[4], top[4];
+    fetch8<Opaque>(l, x0, y0, t0);
+    fetch8<Opaque>(l, x1, y0, t1);
+    for (unsigned k = 0; k < kChannels; ++k) top[k] = lerp8(t0[k], t1[k], tx);
+    if constexpr (Opaque) c[3] = t0[3];
+    fetch8<Opaque>(l, x0, y1, t0);
+    fetch8<Opaque>(l, x1, y1, t1);
+    for (unsigned k = 0; k < kChannels; ++k) c[k] = lerp8(top[k], lerp8(t0[k], t1[k], tx), ty);
 }
 
 }  // namespace
