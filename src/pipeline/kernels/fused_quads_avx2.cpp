@@ -442,52 +442,66 @@ __attribute__((always_inline)) inline void planStage(const FusedTriangle& t, con
 // The plans of the stages that take a level of detail; the others' plans
 // were set once per triangle (fixedPlans).
 template <bool kPerspective>
-inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
+__attribute__((always_inline)) inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
     const FusedQuadShading& q = *t.quads;
     if (q.stage[0].needsLod) planStage<kPerspective>(t, q.stage[0], kSlotU, pairs, count, 0);
     if (q.secondStage && q.stage[1].needsLod) planStage<kPerspective>(t, q.stage[1], kSlotU1, pairs, count, 1);
 }
 
-// The plans that do not depend on the quad (no level of detail; stage 1
-// absent), written into every pair once per triangle: written per group
+// The plans that do not depend on the quad (a stage without a level of
+// detail), written into every pair once per triangle: written per group
 // of pairs, each plan's two fields were stored apart and read back as one,
-// a store-forwarding stall per pair.
+// a store-forwarding stall per pair. The others are written by planPairs
+// before they are read; stage 1's are not read without a stage 1.
 template <unsigned N>
 __attribute__((always_inline)) inline void fixedPlans(const FusedQuadShading& q, QuadPair (&pairs)[N]) {
     auto fixed = [](const FusedStageTexture& s) { return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear); };
-    const Plan none{0, 0.0f};
-    const bool lod0 = q.stage[0].needsLod, lod1 = q.secondStage && q.stage[1].needsLod;
-    const Plan p0 = lod0 ? none : fixed(q.stage[0]);
-    const Plan p1 = lod1 || !q.secondStage ? none : fixed(q.stage[1]);
-    for (QuadPair& pair : pairs) {
-        pair.p0[0] = p0;
-        pair.p0[1] = p0;
-        pair.p1[0] = p1;
-        pair.p1[1] = p1;
+    if (!q.stage[0].needsLod) {
+        const Plan p0 = fixed(q.stage[0]);
+        for (QuadPair& pair : pairs) pair.p0[0] = pair.p0[1] = p0;
+    }
+    if (q.secondStage && !q.stage[1].needsLod) {
+        const Plan p1 = fixed(q.stage[1]);
+        for (QuadPair& pair : pairs) pair.p1[0] = pair.p1[1] = p1;
     }
 }
 
 // The pair's pixels into the queue.
 template <bool kPerspective>
-void queuePair(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, const QuadPair& pair) {
+__attribute__((always_inline)) inline void queuePair(const FusedTarget& target, const FusedTriangle& t,
+                                                     PixelQueue& queue, const QuadPair& pair) {
     const Plan(&p0)[2] = pair.p0;
     const Plan(&p1)[2] = pair.p1;
+    // Stage 1's plans exist only with a stage 1 (fixedPlans).
+    const bool second = t.quads->secondStage;
     const __m256 fraction0 = _mm256_setr_m128(_mm_set1_ps(p0[0].fraction), _mm_set1_ps(p0[1].fraction));
-    const __m256 fraction1 = _mm256_setr_m128(_mm_set1_ps(p1[0].fraction), _mm_set1_ps(p1[1].fraction));
-    const bool same = p0[0].key == p0[1].key && p1[0].key == p1[1].key;
+    const __m256 fraction1 =
+        second ? _mm256_setr_m128(_mm_set1_ps(p1[0].fraction), _mm_set1_ps(p1[1].fraction)) : _mm256_setzero_ps();
+    const bool same = p0[0].key == p0[1].key && (!second || p1[0].key == p1[1].key);
     for (unsigned h = 0; h < 2; ++h) {
         // Both quads at once where they share their plans.
         const int part = same ? pair.bits : pair.bits & (0x0F << (4 * h));
         if (part == 0) continue;
         const unsigned from = same ? ((pair.bits & 0x0F) ? 0u : 1u) : h;
-        if (queue.count != 0 && (p0[from].key != queue.plan0.key || p1[from].key != queue.plan1.key)) {
+        if (queue.count != 0 && (p0[from].key != queue.plan0.key || (second && p1[from].key != queue.plan1.key))) {
             flush<kPerspective>(target, t, queue);
         }
         queue.plan0 = p0[from];
-        queue.plan1 = p1[from];
+        if (second) queue.plan1 = p1[from];
         push<kPerspective>(target, t, queue, pair.x, pair.y, fraction0, fraction1, part);
         if (same) break;
     }
+}
+
+// The plans of pairs[0, count), then their pixels into the queue, in
+// order: one call per group of pairs (a call per pair, and one more for
+// the plans, cost about 25 instructions of entry and exit each; inlined
+// into the walk, queuePair cost more in registers).
+template <bool kPerspective>
+void queuePairs(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, QuadPair* pairs,
+                unsigned count) {
+    planPairs<kPerspective>(t, pairs, count);
+    for (unsigned i = 0; i < count; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
 }
 
 // Covers and depth-tests the triangle's quads two at a time (lanes TL, TR,
@@ -513,8 +527,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     fixedPlans(*t.quads, pairs);
     unsigned pairCount = 0;
     auto drain = [&] {
-        planPairs<kPerspective>(t, pairs, pairCount);
-        for (unsigned i = 0; i < pairCount; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
+        queuePairs<kPerspective>(target, t, queue, pairs, pairCount);
         pairCount = 0;
     };
     auto add = [&](__m256i x, __m256i y, int bits) {
@@ -557,18 +570,30 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
         rowStep[e] = _mm256_set1_epi32(int32_t(uint32_t(dx) * 2u));
         columnStep[e] = _mm256_set1_epi32(int32_t(uint32_t(dy) * 4u));
     }
-    for (int32_t qy = y0; qy < t.bottom; qy += 2) {
+    // What the loops read, in locals: the depth stores may alias the
+    // triangle's and target's fields, which were read again after each.
+    const int32_t rightEnd = t.right, bottomEnd = t.bottom;
+    const uint64_t coverage = t.coverage;
+    uint8_t* const depthBits = target.depth;
+    const uint32_t depthPitch = target.depthPitch;
+    const FusedPlane depthPlane = D != FusedDepth::None ? planeOf(t, kSlotDepth) : FusedPlane{};
+    const __m256 depthA = _mm256_set1_ps(depthPlane.a), depthDx = _mm256_set1_ps(depthPlane.dadx),
+                 depthDy = _mm256_set1_ps(depthPlane.dady), originX = _mm256_set1_ps(t.x0);
+    for (int32_t qy = y0; qy < bottomEnd; qy += 2) {
         const __m256i y = _mm256_add_epi32(_mm256_set1_epi32(qy), laneY);
         const __m256i rows = _mm256_and_si256(_mm256_cmpgt_epi32(y, top), _mm256_cmpgt_epi32(bottom, y));
-        [[maybe_unused]] __m256 fy;
-        if constexpr (D != FusedDepth::None) fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0));
+        // plane8's row term dady * fy, the same for the row's quads.
+        [[maybe_unused]] __m256 depthRowTerm;
+        if constexpr (D != FusedDepth::None) {
+            depthRowTerm = _mm256_mul_ps(depthDy, _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0)));
+        }
         __m256i edge[3];
         for (uint32_t e = 0; e < 3; ++e) {
             edge[e] = rowEdge[e];
             rowEdge[e] = _mm256_add_epi32(rowEdge[e], rowStep[e]);
         }
-        uint8_t* depthRow = D != FusedDepth::None ? target.depth + size_t(qy) * target.depthPitch : nullptr;
-        for (int32_t qx = x0; qx < t.right; qx += 4) {
+        uint8_t* depthRow = D != FusedDepth::None ? depthBits + size_t(qy) * depthPitch : nullptr;
+        for (int32_t qx = x0; qx < rightEnd; qx += 4) {
             const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(qx), laneX);
             const __m256i inRect =
                 _mm256_and_si256(rows, _mm256_and_si256(_mm256_cmpgt_epi32(x, left), _mm256_cmpgt_epi32(right, x)));
@@ -577,7 +602,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 // Rows qy, qy + 1 and columns qx to qx + 3 of the bits, as
                 // lanes TL, TR, BL, BR of two quads (inside the rectangle).
                 const int32_t at = 8 * (qy - y0) + (qx - x0);
-                const uint32_t upper = uint32_t(t.coverage >> at) & 0xFu, lower = uint32_t(t.coverage >> (at + 8)) & 0xFu;
+                const uint32_t upper = uint32_t(coverage >> at) & 0xFu, lower = uint32_t(coverage >> (at + 8)) & 0xFu;
                 const uint32_t lanes = (upper & 3u) | (lower & 3u) << 2 | (upper >> 2) << 4 | (lower >> 2) << 6;
                 if (lanes == 0) continue;
                 pass = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int32_t(lanes)), laneBit), laneBit);
@@ -592,10 +617,12 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
             }
 
             if constexpr (D != FusedDepth::None) {
-                const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
+                const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), originX);
                 uint8_t* depthAt = depthRow + size_t(qx) * 4;
-                const __m256i stored = load2(depthAt, target.depthPitch, inRect);
-                const __m256i z = quantizeDepth24(plane8(planeOf(t, kSlotDepth), fx, fy));
+                const __m256i stored = load2(depthAt, depthPitch, inRect);
+                // plane8's operations in its order.
+                const __m256 depth = _mm256_add_ps(_mm256_add_ps(depthA, _mm256_mul_ps(depthDx, fx)), depthRowTerm);
+                const __m256i z = quantizeDepth24(depth);
                 const __m256i s = _mm256_srli_epi32(stored, 8);
                 const __m256i zPass = D == FusedDepth::Less || D == FusedDepth::LessNoWrite
                                           ? _mm256_cmpgt_epi32(s, z)
@@ -605,7 +632,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 if constexpr (kDepthWrites<D>) {
                     const __m256i written =
                         _mm256_or_si256(_mm256_and_si256(stored, _mm256_set1_epi32(0xFF)), _mm256_slli_epi32(z, 8));
-                    store2(depthAt, target.depthPitch, pass, written);
+                    store2(depthAt, depthPitch, pass, written);
                 }
             }
             const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
