@@ -150,9 +150,8 @@ DrawCall quadDraw(const Key& key, const Depth& depth, const Sampling& sampling, 
 }
 
 // The batch path, the quad kernels and REF from the same start.
-void expectQuadBits(const Key& key, const Depth& depth, const Sampling& sampling, const Shading& shading,
-                    const Attributes& attributes, uint32_t seed) {
-    const ScreenPrimitives primitives = quadTriangles(seed, attributes);
+void expectQuadBitsOf(const ScreenPrimitives& primitives, const Key& key, const Depth& depth,
+                      const Sampling& sampling, const Shading& shading, const Attributes& attributes, uint32_t seed) {
     DrawCall batches = quadDraw(key, depth, sampling, shading, seed + 3);
     batches.raster.flatShading = attributes.flat;
     DrawCall fused = batches, reference = batches;
@@ -179,6 +178,11 @@ void expectQuadBits(const Key& key, const Depth& depth, const Sampling& sampling
     expectSameSurface(batches.output.color, fused.output.color, "pixel");
     if (depth.test) expectSameSurface(batches.output.depthStencil, fused.output.depthStencil, "depth");
     expectNearReference(reference.output.color, fused.output.color, 1);
+}
+
+void expectQuadBits(const Key& key, const Depth& depth, const Sampling& sampling, const Shading& shading,
+                    const Attributes& attributes, uint32_t seed) {
+    expectQuadBitsOf(quadTriangles(seed, attributes), key, depth, sampling, shading, attributes, seed);
 }
 
 TEST(FusedQuads, GiveTheBatchPathsBitsForMipMappedTextures) {
@@ -251,6 +255,51 @@ TEST(FusedQuads, GiveTheBatchPathsBitsWithSpecularASecondStageAndFog) {
             }
         }
     }
+}
+
+// A piece's last pixels wait for the next piece's (FusedQuadCarry): they
+// must be written before the later pixels of the tile over them -- in the
+// same register (the next pieces' of the quad kernels) and before a piece
+// the row kernels draw (a rectangle of kMinPixels or more, no mipmaps, no
+// depth test) -- else the earlier colour would win.
+TEST(FusedQuads, CarriedPixelsAreWrittenBeforeTheLaterPixelsOverThem) {
+    if (!kernels::cpuSupports(kernels::FusedIsa::Avx2)) GTEST_SKIP() << "no AVX2 on this CPU";
+    Attributes a;
+    a.perspective = false;
+    ScreenPrimitives p = quadTriangles(1, a);
+    p.vertices.clear();
+    p.triangles.clear();
+    auto vertex = [&](float x, float y, float value) {
+        const uint32_t i = p.vertexCount();
+        // x, y, z, 1/w, diffuse r g b a, u, v
+        p.vertices.insert(p.vertices.end(), {x, y, 0.5f, 1.0f, value, 1.0f - value, value, 1.0f, value, 0.5f});
+        p.triangles.push_back(i);
+    };
+    // Three pixels of a small triangle in a tile, then a huge triangle over
+    // some of them (the same winding), then the small one again, then a
+    // large one over them that the row kernels draw.
+    auto small = [&](float value) {
+        vertex(10.0f, 10.0f, value);
+        vertex(13.0f, 10.0f, value);
+        vertex(10.0f, 12.0f, value);
+    };
+    small(0.2f);
+    // Its long edge through the small one's pixels (set-up clips it to the
+    // guard band).
+    const float far = 100000.0f;
+    vertex(11.0f - far, 11.0f - far, 0.9f);
+    vertex(11.0f + far, 11.0f + far, 0.9f);
+    vertex(11.0f - far, 11.0f + far, 0.9f);
+    small(0.4f);
+    vertex(0.0f, 0.0f, 0.6f);
+    vertex(40.0f, 0.0f, 0.6f);
+    vertex(0.0f, 40.0f, 0.6f);
+    Sampling mipMapped;
+    expectQuadBitsOf(p, kKeys[0], kNoDepth, mipMapped, Shading{}, a, 7);
+    // Without mipmaps and depth, the row kernels draw the large one.
+    Sampling plain;
+    plain.mip = MipFilter::None;
+    expectQuadBitsOf(p, kKeys[0], kNoDepth, plain, Shading{}, a, 8);
 }
 
 TEST(FusedQuads, AreNotChosenWhereTheStateNeedsMore) {

@@ -357,6 +357,7 @@ std::optional<FusedFill> FusedFill::choose(const DrawCall& draw, const raster::D
         f.prepareAlphaQuads(stage.texture->level(0, levelRange(stage).first));
     }
     f.assignSlots();
+    f.m_carry = f.m_quadKernels.affine != nullptr && f.m_direct && f.m_quadShading.blend == FusedBlend::Off;
     return chosen;
 }
 
@@ -486,7 +487,8 @@ bool FusedFill::useIsa(FusedIsa isa) {
     return true;
 }
 
-bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const {
+bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r,
+                         FusedQuadCarry* carry) const {
     const bool small = (r.right - r.left) * (r.bottom - r.top) < kMinPixels;
     const bool byRows = m_kernels.affine && !small;
     if (!byRows && !m_quadKernels.affine) return false;
@@ -550,9 +552,12 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
         t.quads = &m_quadShading;
         t.left = r.left;
         t.right = r.right;
-        (p.perspective ? m_quadKernels.perspective : m_quadKernels.affine)(m_target, t);
+        // Pixels carried from another draw's pieces are written first.
+        if (carry != nullptr && carry->count != 0 && (!m_carry || carry->target != &m_target)) finish(*carry);
+        (p.perspective ? m_quadKernels.perspective : m_quadKernels.affine)(m_target, t, m_carry ? carry : nullptr);
         return true;
     }
+    if (carry != nullptr) finish(*carry);
     const FusedKernelPair& kernels =
         m_alphaKernels.affine && m_alphaMemory->version() == m_alphaVersion ? m_alphaKernels : m_kernels;
     const FusedTriangleFn kernel = p.perspective ? kernels.perspective : kernels.affine;

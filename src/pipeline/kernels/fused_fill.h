@@ -33,7 +33,17 @@ public:
     // tile, already inside the scissor), exactly those and with the colours
     // the batch path gives them; false (nothing drawn) when the rectangle is
     // too small to pay for the kernel's set-up: the batch path draws it.
-    bool triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
+    // `carry` (one per tile worker, or none): the quad kernels may leave a
+    // piece's last pixels there, to be shaded with the next piece's; they
+    // are written by the next piece, by a piece this call draws otherwise,
+    // or by finish -- which the caller must call before anything else
+    // writes the tile's colours and when the tile is done.
+    bool triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r,
+                  FusedQuadCarry* carry = nullptr) const;
+    // Writes the pixels left in `carry`.
+    static void finish(FusedQuadCarry& carry) {
+        if (carry.count != 0) carry.flush(carry);
+    }
 
     // Rectangles of fewer pixels go to the batch path (measured on the
     // geometry scene's triangles of a few pixels: the batch path is faster
@@ -67,7 +77,11 @@ private:
 
     FusedTarget m_target{};
     FusedKernelPair m_kernels{};      // the row kernels, or none (quad kernels only)
-    FusedKernelPair m_quadKernels{};  // or none
+    FusedQuadKernelPair m_quadKernels{};  // or none
+    // Whether the quad kernels may carry pixels to the next piece: no blend
+    // (no pixel reads a colour another may write) and set-up's planes read
+    // in place (a per-piece copy does not outlive the piece).
+    bool m_carry = false;
     FusedKey m_key{};
     FusedIsa m_isa = FusedIsa::Sse2;
     SampleOffset m_offset{};

@@ -127,6 +127,33 @@ struct FusedTarget {
 
 using FusedTriangleFn = void (*)(const FusedTarget& target, const FusedTriangle& triangle);
 
+// The quad kernels' queued pixels carried from one triangle piece to the
+// next of the same tile and draw (blending off: no pixel reads a colour, so
+// a piece's pixels may be written with the next piece's, after them in the
+// same register), so that a piece's last pixels need not fill a register
+// of their own. Lanes [0, previousCount) are `previous`'s pixels, the rest
+// `queued`'s (of `previous` only its planes and reference point are kept,
+// of `queued` what the shading reads); `flush` shades and writes them
+// (count 0 after). Whoever hands
+// pieces to the kernels flushes before anything else writes the tile's
+// colours and before the tile is done (FusedFill::finish).
+struct FusedQuadCarry {
+    alignas(32) int32_t x[8];
+    alignas(32) int32_t y[8];
+    alignas(32) float fraction0[8];
+    alignas(32) float fraction1[8];
+    uint32_t plan0 = 0, plan1 = 0;  // the queued pixels' plan keys, both stages
+    uint32_t count = 0, previousCount = 0;
+    FusedTriangle queued{}, previous{};
+    const FusedTarget* target = nullptr;
+    void (*flush)(FusedQuadCarry& carry) = nullptr;
+};
+using FusedQuadFn = void (*)(const FusedTarget& target, const FusedTriangle& triangle, FusedQuadCarry* carry);
+struct FusedQuadKernelPair {
+    FusedQuadFn affine;
+    FusedQuadFn perspective;
+};
+
 struct FusedKernelPair {
     FusedTriangleFn affine;       // planes hold the values (w equal at every vertex)
     FusedTriangleFn perspective;  // planes hold value / w
@@ -150,6 +177,6 @@ FusedKernelPair fusedKernelsAvx512(const FusedKey& key);
 // per register, with the level of detail per quad -- the batch path's bits.
 // AVX2 only (null without it in the build); depth keys as FusedKey's, the
 // rest read from FusedTriangle::quads at run time.
-FusedKernelPair fusedQuadKernelsAvx2(FusedDepth depth);
+FusedQuadKernelPair fusedQuadKernelsAvx2(FusedDepth depth);
 
 }  // namespace d3d8cpu::pipeline::kernels

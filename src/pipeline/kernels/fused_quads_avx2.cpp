@@ -250,6 +250,10 @@ struct PixelQueue {
     __m256 fraction0, fraction1;
     Plan plan0, plan1;
     unsigned count;
+    // Lanes [0, previous) are pixels of the piece before (`prev`), carried
+    // (FusedQuadCarry); the rest are the current piece's.
+    unsigned previous;
+    const FusedTriangle* prev;
 };
 
 // An empty queue, its registers zeroed one by one (an aggregate
@@ -262,6 +266,8 @@ inline void initQueue(PixelQueue& queue) {
     queue.plan0 = Plan{0, 0.0f};
     queue.plan1 = Plan{0, 0.0f};
     queue.count = 0;
+    queue.previous = 0;
+    queue.prev = nullptr;
 }
 
 // Per 8-bit lane mask, the lanes that are set, first to last, as 3-bit
@@ -285,16 +291,45 @@ constexpr CompressTable kCompress;
 // Plane `slot` (kSlotDiffuse...) of the triangle, where set-up wrote it.
 inline const FusedPlane& planeOf(const FusedTriangle& t, unsigned slot) { return t.planes[t.slots[slot]]; }
 
-template <bool kPerspective>
+// The planes' values at x, y: plane8, divided by 1/w where they are
+// smooth in perspective. kMixed: lanes [0, previousCount) are pixels of
+// `previous` (another piece of the same draw), with its planes and
+// reference point lane by lane -- the same operations per lane.
+template <bool kPerspective, bool kMixed = false>
 struct Interpolation {
+    const FusedTriangle& t;
+    const FusedTriangle* p;
+    __m256 mask;
     __m256 fx, fy, w;
-    Interpolation(const FusedTriangle& t, __m256i x, __m256i y)
-        : fx(_mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0))),
-          fy(_mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0))), w(_mm256_set1_ps(1.0f)) {
-        if constexpr (kPerspective) w = _mm256_div_ps(w, plane8(planeOf(t, kSlotRhw), fx, fy));
+    Interpolation(const FusedTriangle& triangle, __m256i x, __m256i y, const FusedTriangle* previous = nullptr,
+                  unsigned previousCount = 0)
+        : t(triangle), p(previous) {
+        __m256 x0 = _mm256_set1_ps(t.x0), y0 = _mm256_set1_ps(t.y0);
+        if constexpr (kMixed) {
+            mask = _mm256_castsi256_ps(
+                _mm256_cmpgt_epi32(_mm256_set1_epi32(int32_t(previousCount)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+            x0 = _mm256_blendv_ps(x0, _mm256_set1_ps(p->x0), mask);
+            y0 = _mm256_blendv_ps(y0, _mm256_set1_ps(p->y0), mask);
+        }
+        fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), x0);
+        fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), y0);
+        w = _mm256_set1_ps(1.0f);
+        if constexpr (kPerspective) w = _mm256_div_ps(w, plane(kSlotRhw));
     }
-    __m256 operator()(const FusedPlane& p, bool smooth) const {
-        const __m256 a = plane8(p, fx, fy);
+    __m256 plane(unsigned slot) const {
+        const FusedPlane& a = planeOf(t, slot);
+        if constexpr (!kMixed) {
+            return plane8(a, fx, fy);
+        } else {
+            const FusedPlane& b = p->planes[t.slots[slot]];  // the same draw: the same slots
+            const __m256 pa = _mm256_blendv_ps(_mm256_set1_ps(a.a), _mm256_set1_ps(b.a), mask);
+            const __m256 pdx = _mm256_blendv_ps(_mm256_set1_ps(a.dadx), _mm256_set1_ps(b.dadx), mask);
+            const __m256 pdy = _mm256_blendv_ps(_mm256_set1_ps(a.dady), _mm256_set1_ps(b.dady), mask);
+            return _mm256_add_ps(_mm256_add_ps(pa, _mm256_mul_ps(pdx, fx)), _mm256_mul_ps(pdy, fy));
+        }
+    }
+    __m256 operator()(unsigned slot, bool smooth) const {
+        const __m256 a = plane(slot);
         return kPerspective && smooth ? _mm256_mul_ps(a, w) : a;
     }
 };
@@ -302,27 +337,27 @@ struct Interpolation {
 // Interpolation, sampling, shading and output of the first n (1..8)
 // pixels of x, y (the other lanes hold earlier pixels of the triangle:
 // computed, never written).
-template <bool kPerspective>
-void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, __m256i x, __m256i y,
-                 __m256 fraction0, __m256 fraction1, unsigned n) {
+template <bool kPerspective, bool kMixed>
+void shadeLanes(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, __m256i x, __m256i y,
+                __m256 fraction0, __m256 fraction1, unsigned n) {
     const FusedQuadShading& q = *t.quads;
     const __m256 one = _mm256_set1_ps(1.0f);
-    const Interpolation<kPerspective> attribute(t, x, y);
+    const Interpolation<kPerspective, kMixed> attribute(t, x, y, queue.prev, queue.previous);
     __m256 c[4];
     __m256 tex[4];
-    sample(q.stage[0], queue.plan0, fraction0, attribute(planeOf(t, kSlotU), true), attribute(planeOf(t, kSlotV), true), tex);
+    sample(q.stage[0], queue.plan0, fraction0, attribute(kSlotU, true), attribute(kSlotV, true), tex);
     // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
     // alphas the alpha operation reads (saturated by the output).
-    for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(planeOf(t, kSlotDiffuse + ch), t.smooth[ch])));
+    for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(kSlotDiffuse + ch, t.smooth[ch])));
     // Alpha only where the output reads it (a blend, an alpha target).
     const bool alphaOut = q.blend != FusedBlend::Off || q.alphaTarget;
     c[3] = one;
     if (alphaOut) {
-        const __m256 diffuseAlpha = attribute(planeOf(t, kSlotDiffuse + 3), t.smooth[3]);
+        const __m256 diffuseAlpha = attribute(kSlotDiffuse + 3, t.smooth[3]);
         c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
     }
     if (q.secondStage) {
-        sample(q.stage[1], queue.plan1, fraction1, attribute(planeOf(t, kSlotU1), true), attribute(planeOf(t, kSlotV1), true), tex);
+        sample(q.stage[1], queue.plan1, fraction1, attribute(kSlotU1, true), attribute(kSlotV1, true), tex);
         for (unsigned ch = 0; ch < 3; ++ch) {
             const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
             c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
@@ -331,12 +366,12 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     if (q.specular) {
         // MINPS then MAXPS, as pixel_shading.cpp (NaN reads 1).
         for (unsigned ch = 0; ch < 3; ++ch) {
-            const __m256 sum = _mm256_add_ps(c[ch], attribute(planeOf(t, kSlotSpecular + ch), t.specularSmooth[ch]));
+            const __m256 sum = _mm256_add_ps(c[ch], attribute(kSlotSpecular + ch, t.specularSmooth[ch]));
             c[ch] = _mm256_max_ps(_mm256_min_ps(sum, one), _mm256_setzero_ps());
         }
     }
     if (q.fog) {
-        const __m256 k = sat8(attribute(planeOf(t, kSlotFog), t.fogSmooth));
+        const __m256 k = sat8(attribute(kSlotFog, t.fogSmooth));
         const __m256 rest = _mm256_sub_ps(one, k);
         for (unsigned ch = 0; ch < 3; ++ch) {
             c[ch] = _mm256_add_ps(_mm256_mul_ps(k, c[ch]), _mm256_mul_ps(rest, _mm256_set1_ps(q.fogColor[ch])));
@@ -353,7 +388,25 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     alignas(32) int32_t at[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(pixels), alphaOut ? shade(q, c, old) : shadeOpaque(c));
     _mm256_store_si256(reinterpret_cast<__m256i*>(at), offsets);
-    for (unsigned k = 0; k < n; ++k) std::memcpy(target.color + uint32_t(at[k]), &pixels[k], 4);
+    // The target pointer in a local (each store may alias the target's
+    // fields); a full register without a count test per pixel.
+    uint8_t* const color = target.color;
+    if (n == 8) {
+        for (unsigned k = 0; k < 8; ++k) std::memcpy(color + uint32_t(at[k]), &pixels[k], 4);
+    } else {
+        for (unsigned k = 0; k < n; ++k) std::memcpy(color + uint32_t(at[k]), &pixels[k], 4);
+    }
+}
+
+// Registers with carried lanes (FusedQuadCarry) take their planes lane by lane.
+template <bool kPerspective>
+inline void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, __m256i x,
+                        __m256i y, __m256 fraction0, __m256 fraction1, unsigned n) {
+    if (queue.previous != 0) {
+        shadeLanes<kPerspective, true>(target, t, queue, x, y, fraction0, fraction1, n);
+    } else {
+        shadeLanes<kPerspective, false>(target, t, queue, x, y, fraction0, fraction1, n);
+    }
 }
 
 template <bool kPerspective>
@@ -362,6 +415,7 @@ void flush(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue)
         shadePixels<kPerspective>(target, t, queue, queue.x, queue.y, queue.fraction0, queue.fraction1, queue.count);
     }
     queue.count = 0;
+    queue.previous = 0;
 }
 
 // Appends the lanes `bits` of x, y and the fractions to the queue (whose
@@ -386,7 +440,9 @@ void push(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, 
     const unsigned total = queue.count + unsigned(__builtin_popcount(unsigned(bits)));
     if (total >= 8) {
         shadePixels<kPerspective>(target, t, queue, fx, fy, ff0, ff1, 8);
-        // The lanes that did not fit are the rotated lanes in front.
+        // The lanes that did not fit are the rotated lanes in front (the
+        // current piece's).
+        queue.previous = 0;
         queue.x = rx;
         queue.y = ry;
         queue.fraction0 = rf0;
@@ -421,7 +477,7 @@ __attribute__((always_inline)) inline void planStage(const FusedTriangle& t, con
     __m256 packed = _mm256_set1_ps(1.0f);  // lanes of absent pairs: computed, not read
     for (unsigned i = 0; i < count; ++i) {
         const Interpolation<kPerspective> attribute(t, pairs[i].x, pairs[i].y);
-        const __m256 major = majorLengths(s, attribute(planeOf(t, uSlot), true), attribute(planeOf(t, uSlot + 1), true));
+        const __m256 major = majorLengths(s, attribute(uSlot, true), attribute(uSlot + 1, true));
         // lane 0 to lane 2i, lane 4 to lane 2i + 1
         const __m256i to = _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4);
         const __m256 moved = _mm256_permutevar8x32_ps(major, to);
@@ -504,6 +560,54 @@ void queuePairs(const FusedTarget& target, const FusedTriangle& t, PixelQueue& q
     for (unsigned i = 0; i < count; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
 }
 
+// The carried pixels (FusedQuadCarry) as a queue.
+inline void loadQueue(FusedQuadCarry& carry, PixelQueue& queue) {
+    queue.x = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(carry.x));
+    queue.y = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(carry.y));
+    queue.fraction0 = _mm256_loadu_ps(carry.fraction0);
+    queue.fraction1 = _mm256_loadu_ps(carry.fraction1);
+    queue.plan0 = Plan{carry.plan0, 0.0f};
+    queue.plan1 = Plan{carry.plan1, 0.0f};
+    queue.count = carry.count;
+    queue.previous = carry.previousCount;
+    queue.prev = &carry.previous;
+}
+
+template <bool kPerspective>
+void flushCarry(FusedQuadCarry& carry) {
+    PixelQueue queue;
+    loadQueue(carry, queue);
+    flush<kPerspective>(*carry.target, carry.queued, queue);
+    carry.count = 0;
+    carry.previousCount = 0;
+}
+
+// What is left in the queue at the end of piece t, into the carry.
+template <bool kPerspective>
+void saveQueue(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, FusedQuadCarry& carry) {
+    carry.count = queue.count;
+    carry.previousCount = queue.previous;
+    if (queue.count == 0) return;
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(carry.x), queue.x);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(carry.y), queue.y);
+    _mm256_storeu_ps(carry.fraction0, queue.fraction0);
+    _mm256_storeu_ps(carry.fraction1, queue.fraction1);
+    carry.plan0 = queue.plan0.key;
+    carry.plan1 = queue.plan1.key;
+    // What the shading reads (the whole triangle copied cost more).
+    FusedTriangle& q = carry.queued;
+    q.planes = t.planes;
+    q.slots = t.slots;
+    q.x0 = t.x0;
+    q.y0 = t.y0;
+    std::memcpy(q.smooth, t.smooth, sizeof q.smooth);
+    std::memcpy(q.specularSmooth, t.specularSmooth, sizeof q.specularSmooth);
+    q.fogSmooth = t.fogSmooth;
+    q.quads = t.quads;
+    carry.target = &target;
+    carry.flush = &flushCarry<kPerspective>;
+}
+
 // Covers and depth-tests the triangle's quads two at a time (lanes TL, TR,
 // BL, BR of each), writing depth at once; the quads with pixels left go on
 // in pairs, whatever their position, and their covered pixels are shaded
@@ -511,7 +615,7 @@ void queuePairs(const FusedTarget& target, const FusedTriangle& t, PixelQueue& q
 // taken back to back: each is a long dependent chain, and independent
 // chains overlap.
 template <FusedDepth D, bool kPerspective>
-void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
+void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCarry* carry) {
     const __m256i laneX = _mm256_setr_epi32(0, 1, 0, 1, 2, 3, 2, 3);
     const __m256i laneY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
@@ -522,6 +626,18 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
     PixelQueue queue;
     initQueue(queue);
+    if (carry != nullptr && carry->count != 0) {
+        // Pixels of two pieces queued already, or of the other kernel: shaded first.
+        if (carry->previousCount != 0 || carry->flush != &flushCarry<kPerspective>) carry->flush(*carry);
+        if (carry->count != 0) {
+            // What the mixed interpolation reads of the piece before.
+            carry->previous.planes = carry->queued.planes;
+            carry->previous.x0 = carry->queued.x0;
+            carry->previous.y0 = carry->queued.y0;
+            carry->previousCount = carry->count;
+            loadQueue(*carry, queue);
+        }
+    }
     constexpr unsigned kPairs = 4;  // measured: 8 was slower (more state live)
     QuadPair pairs[kPairs];
     fixedPlans(*t.quads, pairs);
@@ -646,17 +762,21 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     }
     if (waitingBits != 0) add(waitingX, waitingY, waitingBits);
     drain();
-    flush<kPerspective>(target, t, queue);
+    if (carry != nullptr) {
+        saveQueue<kPerspective>(target, t, queue, *carry);
+    } else {
+        flush<kPerspective>(target, t, queue);
+    }
 }
 
 template <FusedDepth D>
-FusedKernelPair pairFor() {
+FusedQuadKernelPair pairFor() {
     return {&quadTriangle<D, false>, &quadTriangle<D, true>};
 }
 
 }  // namespace
 
-FusedKernelPair fusedQuadKernelsAvx2(FusedDepth depth) {
+FusedQuadKernelPair fusedQuadKernelsAvx2(FusedDepth depth) {
     switch (depth) {
         case FusedDepth::None: return pairFor<FusedDepth::None>();
         case FusedDepth::Less: return pairFor<FusedDepth::Less>();
@@ -672,7 +792,7 @@ FusedKernelPair fusedQuadKernelsAvx2(FusedDepth depth) {
 #else
 
 namespace d3d8cpu::pipeline::kernels {
-FusedKernelPair fusedQuadKernelsAvx2(FusedDepth) { return {nullptr, nullptr}; }
+FusedQuadKernelPair fusedQuadKernelsAvx2(FusedDepth) { return {nullptr, nullptr}; }
 }  // namespace d3d8cpu::pipeline::kernels
 
 #endif

@@ -137,9 +137,11 @@ void TileRasterizer::renderTile(const PixelRect& tile, std::span<const uint32_t>
         const PixelRect r{std::max(p.bounds.left, tile.left), std::max(p.bounds.top, tile.top),
                           std::min(p.bounds.right, tile.right), std::min(p.bounds.bottom, tile.bottom)};
         if (r.empty()) continue;
-        if (m_fused && p.kind == PrimitiveKind::Triangle && m_fused->triangle(p, &m_setup.planes[p.planes], r)) {
+        if (m_fused && p.kind == PrimitiveKind::Triangle && m_fused->triangle(p, &m_setup.planes[p.planes], r, &m_carry)) {
             continue;
         }
+        // The quad kernels' carried pixels are written before the batch path writes any.
+        kernels::FusedFill::finish(m_carry);
         if (m_defaultsLayout) {
             fillBatchDefaults(*m_defaultsLayout, m_defaultsPointSprites, m_batch);
             m_defaultsLayout = nullptr;
@@ -153,6 +155,7 @@ void TileRasterizer::renderTile(const PixelRect& tile, std::span<const uint32_t>
         }
         flush();
     }
+    kernels::FusedFill::finish(m_carry);
 }
 
 inline void TileRasterizer::addQuad(int32_t qx, int32_t qy, const uint32_t* sampleBits) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <span>
 
+#include "pipeline/kernels/fused_fill_kernel.h"
 #include "pipeline/output/sample_batch.h"
 #include "pipeline/pixel/pixel_batch.h"
 #include "pipeline/raster/interpolation_layout.h"
@@ -69,6 +70,9 @@ private:
     const RasterState& m_state;
     BatchSink m_sink;
     const kernels::FusedFill* m_fused = nullptr;
+    // The quad kernels' pixels carried between the pieces of a tile
+    // (FusedFill::triangle); empty whenever renderTile returns.
+    kernels::FusedQuadCarry m_carry;
     const VertexLayout* m_defaultsLayout = nullptr;  // batch defaults still to fill
     bool m_defaultsPointSprites = false;
 
