@@ -553,7 +553,7 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
         t.left = r.left;
         t.right = r.right;
         // Pixels carried from another draw's pieces are written first.
-        if (carry != nullptr && carry->count != 0 && (!m_carry || carry->target != &m_target)) finish(*carry);
+        if (carry != nullptr && carry->queue.count != 0 && (!m_carry || carry->target != &m_target)) finish(*carry);
         (p.perspective ? m_quadKernels.perspective : m_quadKernels.affine)(m_target, t, m_carry ? carry : nullptr);
         return true;
     }

@@ -42,7 +42,7 @@ public:
                   FusedQuadCarry* carry = nullptr) const;
     // Writes the pixels left in `carry`.
     static void finish(FusedQuadCarry& carry) {
-        if (carry.count != 0) carry.flush(carry);
+        if (carry.queue.count != 0) carry.flush(carry);
     }
 
     // Rectangles of fewer pixels go to the batch path (measured on the

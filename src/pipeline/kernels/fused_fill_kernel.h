@@ -127,23 +127,33 @@ struct FusedTarget {
 
 using FusedTriangleFn = void (*)(const FusedTarget& target, const FusedTriangle& triangle);
 
-// The quad kernels' queued pixels carried from one triangle piece to the
-// next of the same tile and draw (blending off: no pixel reads a colour, so
-// a piece's pixels may be written with the next piece's, after them in the
+// The quad kernels' covered pixels that passed the depth test, queued
+// until eight of one plan are there (fused_quads_avx2.cpp): their
+// positions and level fractions, their plans' keys (both stages). Lanes
+// [0, previous) are pixels of the piece before (`previousTriangle`,
+// FusedQuadCarry), the rest the current piece's.
+struct FusedPixelQueue {
+    alignas(32) int32_t x[8] = {};
+    alignas(32) int32_t y[8] = {};
+    alignas(32) float fraction0[8] = {};
+    alignas(32) float fraction1[8] = {};
+    uint32_t plan0 = 0, plan1 = 0;
+    uint32_t count = 0, previous = 0;
+    const FusedTriangle* previousTriangle = nullptr;
+};
+
+// The quad kernels' queue carried from one triangle piece to the next of
+// the same tile and draw (blending off: no pixel reads a colour, so a
+// piece's pixels may be written with the next piece's, before them in the
 // same register), so that a piece's last pixels need not fill a register
-// of their own. Lanes [0, previousCount) are `previous`'s pixels, the rest
-// `queued`'s (of `previous` only its planes and reference point are kept,
-// of `queued` what the shading reads); `flush` shades and writes them
-// (count 0 after). Whoever hands
-// pieces to the kernels flushes before anything else writes the tile's
-// colours and before the tile is done (FusedFill::finish).
+// of their own. The queued pixels are `queued`'s, the first
+// queue.previous of them `previous`'s (of `previous` only its planes and
+// reference point are kept, of `queued` what the shading reads); `flush`
+// shades and writes them (count 0 after). Whoever hands pieces to the
+// kernels flushes before anything else writes the tile's colours and
+// before the tile is done (FusedFill::finish).
 struct FusedQuadCarry {
-    alignas(32) int32_t x[8];
-    alignas(32) int32_t y[8];
-    alignas(32) float fraction0[8];
-    alignas(32) float fraction1[8];
-    uint32_t plan0 = 0, plan1 = 0;  // the queued pixels' plan keys, both stages
-    uint32_t count = 0, previousCount = 0;
+    FusedPixelQueue queue;
     FusedTriangle queued{}, previous{};
     const FusedTarget* target = nullptr;
     void (*flush)(FusedQuadCarry& carry) = nullptr;

@@ -242,33 +242,15 @@ inline __m256i shadeOpaque(const __m256 (&c)[4]) {
 template <FusedDepth D>
 constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
 
-// The covered pixels that passed the depth test, queued in registers until
-// eight are there: each with its quad's level fractions; all with the same
-// plans (a pixel of another plan flushes the queue first).
-struct PixelQueue {
-    __m256i x, y;
-    __m256 fraction0, fraction1;
-    Plan plan0, plan1;
-    unsigned count;
-    // Lanes [0, previous) are pixels of the piece before (`prev`), carried
-    // (FusedQuadCarry); the rest are the current piece's.
-    unsigned previous;
-    const FusedTriangle* prev;
-};
-
-// An empty queue, its registers zeroed one by one (an aggregate
-// initialisation became a rep stos, slow to start, once per triangle).
-inline void initQueue(PixelQueue& queue) {
-    queue.x = _mm256_setzero_si256();
-    queue.y = _mm256_setzero_si256();
-    queue.fraction0 = _mm256_setzero_ps();
-    queue.fraction1 = _mm256_setzero_ps();
-    queue.plan0 = Plan{0, 0.0f};
-    queue.plan1 = Plan{0, 0.0f};
-    queue.count = 0;
-    queue.previous = 0;
-    queue.prev = nullptr;
-}
+// The covered pixels that passed the depth test, queued until eight are
+// there: each with its quad's level fractions; all with the same plans (a
+// pixel of another plan flushes the queue first). In memory (it is passed
+// on by reference anyway), so that it can be carried to the next piece.
+using PixelQueue = FusedPixelQueue;
+inline __m256i load8(const int32_t (&v)[8]) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(v)); }
+inline __m256 load8(const float (&v)[8]) { return _mm256_load_ps(v); }
+inline void store8(int32_t (&v)[8], __m256i value) { _mm256_store_si256(reinterpret_cast<__m256i*>(v), value); }
+inline void store8(float (&v)[8], __m256 value) { _mm256_store_ps(v, value); }
 
 // Per 8-bit lane mask, the lanes that are set, first to last, as 3-bit
 // indices in nibbles (lane k of the result takes nibble k).
@@ -342,10 +324,10 @@ void shadeLanes(const FusedTarget& target, const FusedTriangle& t, const PixelQu
                 __m256 fraction0, __m256 fraction1, unsigned n) {
     const FusedQuadShading& q = *t.quads;
     const __m256 one = _mm256_set1_ps(1.0f);
-    const Interpolation<kPerspective, kMixed> attribute(t, x, y, queue.prev, queue.previous);
+    const Interpolation<kPerspective, kMixed> attribute(t, x, y, queue.previousTriangle, queue.previous);
     __m256 c[4];
     __m256 tex[4];
-    sample(q.stage[0], queue.plan0, fraction0, attribute(kSlotU, true), attribute(kSlotV, true), tex);
+    sample(q.stage[0], Plan{queue.plan0, 0.0f}, fraction0, attribute(kSlotU, true), attribute(kSlotV, true), tex);
     // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
     // alphas the alpha operation reads (saturated by the output).
     for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(kSlotDiffuse + ch, t.smooth[ch])));
@@ -357,7 +339,7 @@ void shadeLanes(const FusedTarget& target, const FusedTriangle& t, const PixelQu
         c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
     }
     if (q.secondStage) {
-        sample(q.stage[1], queue.plan1, fraction1, attribute(kSlotU1, true), attribute(kSlotV1, true), tex);
+        sample(q.stage[1], Plan{queue.plan1, 0.0f}, fraction1, attribute(kSlotU1, true), attribute(kSlotV1, true), tex);
         for (unsigned ch = 0; ch < 3; ++ch) {
             const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
             c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
@@ -412,7 +394,8 @@ inline void shadePixels(const FusedTarget& target, const FusedTriangle& t, const
 template <bool kPerspective>
 void flush(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue) {
     if (queue.count != 0) {
-        shadePixels<kPerspective>(target, t, queue, queue.x, queue.y, queue.fraction0, queue.fraction1, queue.count);
+        shadePixels<kPerspective>(target, t, queue, load8(queue.x), load8(queue.y), load8(queue.fraction0),
+                                  load8(queue.fraction1), queue.count);
     }
     queue.count = 0;
     queue.previous = 0;
@@ -435,24 +418,25 @@ void push(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, 
     const __m256 rf0 = _mm256_permutevar8x32_ps(fraction0, index), rf1 = _mm256_permutevar8x32_ps(fraction1, index);
     const __m256i behind = _mm256_cmpgt_epi32(lanes, _mm256_sub_epi32(count, _mm256_set1_epi32(1)));
     const __m256 mask = _mm256_castsi256_ps(behind);
-    const __m256i fx = _mm256_blendv_epi8(queue.x, rx, behind), fy = _mm256_blendv_epi8(queue.y, ry, behind);
-    const __m256 ff0 = _mm256_blendv_ps(queue.fraction0, rf0, mask), ff1 = _mm256_blendv_ps(queue.fraction1, rf1, mask);
+    const __m256i fx = _mm256_blendv_epi8(load8(queue.x), rx, behind), fy = _mm256_blendv_epi8(load8(queue.y), ry, behind);
+    const __m256 ff0 = _mm256_blendv_ps(load8(queue.fraction0), rf0, mask),
+                 ff1 = _mm256_blendv_ps(load8(queue.fraction1), rf1, mask);
     const unsigned total = queue.count + unsigned(__builtin_popcount(unsigned(bits)));
     if (total >= 8) {
         shadePixels<kPerspective>(target, t, queue, fx, fy, ff0, ff1, 8);
         // The lanes that did not fit are the rotated lanes in front (the
         // current piece's).
         queue.previous = 0;
-        queue.x = rx;
-        queue.y = ry;
-        queue.fraction0 = rf0;
-        queue.fraction1 = rf1;
+        store8(queue.x, rx);
+        store8(queue.y, ry);
+        store8(queue.fraction0, rf0);
+        store8(queue.fraction1, rf1);
         queue.count = total - 8;
     } else {
-        queue.x = fx;
-        queue.y = fy;
-        queue.fraction0 = ff0;
-        queue.fraction1 = ff1;
+        store8(queue.x, fx);
+        store8(queue.y, fy);
+        store8(queue.fraction0, ff0);
+        store8(queue.fraction1, ff1);
         queue.count = total;
     }
 }
@@ -539,11 +523,11 @@ __attribute__((always_inline)) inline void queuePair(const FusedTarget& target, 
         const int part = same ? pair.bits : pair.bits & (0x0F << (4 * h));
         if (part == 0) continue;
         const unsigned from = same ? ((pair.bits & 0x0F) ? 0u : 1u) : h;
-        if (queue.count != 0 && (p0[from].key != queue.plan0.key || (second && p1[from].key != queue.plan1.key))) {
+        if (queue.count != 0 && (p0[from].key != queue.plan0 || (second && p1[from].key != queue.plan1))) {
             flush<kPerspective>(target, t, queue);
         }
-        queue.plan0 = p0[from];
-        if (second) queue.plan1 = p1[from];
+        queue.plan0 = p0[from].key;
+        if (second) queue.plan1 = p1[from].key;
         push<kPerspective>(target, t, queue, pair.x, pair.y, fraction0, fraction1, part);
         if (same) break;
     }
@@ -560,40 +544,14 @@ void queuePairs(const FusedTarget& target, const FusedTriangle& t, PixelQueue& q
     for (unsigned i = 0; i < count; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
 }
 
-// The carried pixels (FusedQuadCarry) as a queue.
-inline void loadQueue(FusedQuadCarry& carry, PixelQueue& queue) {
-    queue.x = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(carry.x));
-    queue.y = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(carry.y));
-    queue.fraction0 = _mm256_loadu_ps(carry.fraction0);
-    queue.fraction1 = _mm256_loadu_ps(carry.fraction1);
-    queue.plan0 = Plan{carry.plan0, 0.0f};
-    queue.plan1 = Plan{carry.plan1, 0.0f};
-    queue.count = carry.count;
-    queue.previous = carry.previousCount;
-    queue.prev = &carry.previous;
-}
-
 template <bool kPerspective>
 void flushCarry(FusedQuadCarry& carry) {
-    PixelQueue queue;
-    loadQueue(carry, queue);
-    flush<kPerspective>(*carry.target, carry.queued, queue);
-    carry.count = 0;
-    carry.previousCount = 0;
+    flush<kPerspective>(*carry.target, carry.queued, carry.queue);
 }
 
-// What is left in the queue at the end of piece t, into the carry.
+// At the end of piece t with pixels left in the carry's queue: whose they are.
 template <bool kPerspective>
-void saveQueue(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, FusedQuadCarry& carry) {
-    carry.count = queue.count;
-    carry.previousCount = queue.previous;
-    if (queue.count == 0) return;
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(carry.x), queue.x);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(carry.y), queue.y);
-    _mm256_storeu_ps(carry.fraction0, queue.fraction0);
-    _mm256_storeu_ps(carry.fraction1, queue.fraction1);
-    carry.plan0 = queue.plan0.key;
-    carry.plan1 = queue.plan1.key;
+void carryOn(const FusedTarget& target, const FusedTriangle& t, FusedQuadCarry& carry) {
     // What the shading reads (the whole triangle copied cost more).
     FusedTriangle& q = carry.queued;
     q.planes = t.planes;
@@ -624,18 +582,18 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
     const bool small = t.coverage != 0;
     const __m256i laneBit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
-    PixelQueue queue;
-    initQueue(queue);
-    if (carry != nullptr && carry->count != 0) {
+    PixelQueue local;
+    PixelQueue& queue = carry != nullptr ? carry->queue : local;
+    if (carry != nullptr && queue.count != 0) {
         // Pixels of two pieces queued already, or of the other kernel: shaded first.
-        if (carry->previousCount != 0 || carry->flush != &flushCarry<kPerspective>) carry->flush(*carry);
-        if (carry->count != 0) {
+        if (queue.previous != 0 || carry->flush != &flushCarry<kPerspective>) carry->flush(*carry);
+        if (queue.count != 0) {
             // What the mixed interpolation reads of the piece before.
             carry->previous.planes = carry->queued.planes;
             carry->previous.x0 = carry->queued.x0;
             carry->previous.y0 = carry->queued.y0;
-            carry->previousCount = carry->count;
-            loadQueue(*carry, queue);
+            queue.previous = queue.count;
+            queue.previousTriangle = &carry->previous;
         }
     }
     constexpr unsigned kPairs = 4;  // measured: 8 was slower (more state live)
@@ -762,10 +720,10 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
     }
     if (waitingBits != 0) add(waitingX, waitingY, waitingBits);
     drain();
-    if (carry != nullptr) {
-        saveQueue<kPerspective>(target, t, queue, *carry);
-    } else {
+    if (carry == nullptr) {
         flush<kPerspective>(target, t, queue);
+    } else if (queue.count != 0) {
+        carryOn<kPerspective>(target, t, *carry);
     }
 }
 
