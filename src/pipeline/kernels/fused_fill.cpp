@@ -525,6 +525,8 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
             // refused here goes to the batch path, which gives the same bits.
             const int64_t margin = 3 * int64_t(std::abs(e.dy)) + int64_t(std::abs(e.dx));
             if (lo - margin < std::numeric_limits<int32_t>::min() || hi + margin > std::numeric_limits<int32_t>::max()) {
+                // The batch path draws it: the carried pixels first.
+                if (carry != nullptr) finish(*carry);
                 return false;
             }
         }

@@ -37,7 +37,8 @@ public:
     // piece's last pixels there, to be shaded with the next piece's; they
     // are written by the next piece, by a piece this call draws otherwise,
     // or by finish -- which the caller must call before anything else
-    // writes the tile's colours and when the tile is done.
+    // writes the tile's colours and when the tile is done. Declining a
+    // triangle (false), it writes them itself.
     bool triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r,
                   FusedQuadCarry* carry = nullptr) const;
     // Writes the pixels left in `carry`.

@@ -360,6 +360,11 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
     static_assert(kSlotRhw == kRhwColumn && kSlotDepth == kDepthColumn && kSlotU == kUColumn && kSlotV == kVColumn);
     const FusedPlane* planes[kPlaneCount];
     for (unsigned p = 0; p < kPlaneCount; ++p) planes[p] = t.planes + t.slots[p];
+    // The row terms' steps in a local array: read through the planes every
+    // row, they cost a pointer and a float load more each (the pixel stores
+    // may alias set-up's planes).
+    float dady[kPlaneCount];
+    for (unsigned p = 0; p < kPlaneCount; ++p) dady[p] = planes[p]->dady;
     constexpr bool kTextured = F != FusedFilter::None;
     const bool used[kPlaneCount] = {true, true, true, true, kPerspective, D != FusedDepth::None, kTextured, kTextured};
     // Paired rows (below) read four columns from a row's first, so up to
@@ -479,7 +484,7 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
             if constexpr (B != FusedBlend::Off) old = loadHalves(outA, ra - la, outB, rb - lb);
             const Ints pixel = colours(
                 [&](unsigned p) __attribute__((always_inline)) {
-                    return halves(column[p] + ia, column[p] + ib) + halves(planes[p]->dady * fa, planes[p]->dady * fb);
+                    return halves(column[p] + ia, column[p] + ib) + halves(dady[p] * fa, dady[p] * fb);
                 },
                 old);
             storeHalves(outA, ra - la, outB, rb - lb, pixel);
@@ -519,7 +524,7 @@ void fillTriangle(const FusedTarget& target, const FusedTriangle& t) {
             }
         }
         Floats row[kPlaneCount];
-        for (unsigned p = 0; p < kPlaneCount; ++p) row[p] = used[p] ? splat(planes[p]->dady * fy) : splat(0.0f);
+        for (unsigned p = 0; p < kPlaneCount; ++p) row[p] = used[p] ? splat(dady[p] * fy) : splat(0.0f);
         uint32_t* out = reinterpret_cast<uint32_t*>(color + size_t(y) * pitch) + left;
         uint32_t* depthOut = nullptr;
         if constexpr (D != FusedDepth::None) {

@@ -131,17 +131,28 @@ TileRasterizer::TileRasterizer(const SetupBuffer& setup, const DrawInterpolation
                                const RasterState& state, BatchSink sink)
     : m_setup(setup), m_interpolation(interpolation), m_state(state), m_sink(sink) {}
 
+void TileRasterizer::setFusedFill(const kernels::FusedFill* fused) {
+    // The carried pixels are the fused fill's: written before another's
+    // pieces (or the batch path of a draw without one) can follow.
+    kernels::FusedFill::finish(m_carry);
+    m_fused = fused;
+}
+
 void TileRasterizer::renderTile(const PixelRect& tile, std::span<const uint32_t> primitives) {
     for (const uint32_t index : primitives) {
         const PrimitiveSetup& p = m_setup.primitives[index];
         const PixelRect r{std::max(p.bounds.left, tile.left), std::max(p.bounds.top, tile.top),
                           std::min(p.bounds.right, tile.right), std::min(p.bounds.bottom, tile.bottom)};
         if (r.empty()) continue;
-        if (m_fused && p.kind == PrimitiveKind::Triangle && m_fused->triangle(p, &m_setup.planes[p.planes], r, &m_carry)) {
-            continue;
+        if (m_fused != nullptr) {
+            // The quad kernels' carried pixels are written before the batch
+            // path writes any (a declined triangle: by FusedFill::triangle).
+            if (p.kind != PrimitiveKind::Triangle) {
+                kernels::FusedFill::finish(m_carry);
+            } else if (m_fused->triangle(p, &m_setup.planes[p.planes], r, &m_carry)) {
+                continue;
+            }
         }
-        // The quad kernels' carried pixels are written before the batch path writes any.
-        kernels::FusedFill::finish(m_carry);
         if (m_defaultsLayout) {
             fillBatchDefaults(*m_defaultsLayout, m_defaultsPointSprites, m_batch);
             m_defaultsLayout = nullptr;

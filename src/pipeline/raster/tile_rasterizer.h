@@ -38,7 +38,7 @@ public:
     // Triangles go to `fused` (the draw's fused fill, shared read-only by
     // every worker) instead of the batches, unless it declines one (small
     // ones); null: the batch path.
-    void setFusedFill(const kernels::FusedFill* fused) { m_fused = fused; }
+    void setFusedFill(const kernels::FusedFill* fused);
     // fillBatchDefaults(layout, pointSprites, batch()) before the first
     // primitive that takes the batch path, not at all when the fused fill
     // takes every one (`layout` must outlive the rendering).
