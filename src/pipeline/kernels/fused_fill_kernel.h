@@ -132,11 +132,13 @@ using FusedTriangleFn = void (*)(const FusedTarget& target, const FusedTriangle&
 // positions and level fractions, their plans' keys (both stages). Lanes
 // [0, previous) are pixels of the piece before (`previousTriangle`,
 // FusedQuadCarry), the rest the current piece's.
+// (No initialisers on the arrays: a kernel's own queue is zeroed register
+// by register, an aggregate initialisation became a rep stos per piece.)
 struct FusedPixelQueue {
-    alignas(32) int32_t x[8] = {};
-    alignas(32) int32_t y[8] = {};
-    alignas(32) float fraction0[8] = {};
-    alignas(32) float fraction1[8] = {};
+    alignas(32) int32_t x[8];
+    alignas(32) int32_t y[8];
+    alignas(32) float fraction0[8];
+    alignas(32) float fraction1[8];
     uint32_t plan0 = 0, plan1 = 0;
     uint32_t count = 0, previous = 0;
     const FusedTriangle* previousTriangle = nullptr;

@@ -583,6 +583,13 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
     const __m256i laneBit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
     PixelQueue local;
+    if (carry == nullptr) {
+        // Lanes past the count are computed, never written: zeros.
+        store8(local.x, _mm256_setzero_si256());
+        store8(local.y, _mm256_setzero_si256());
+        store8(local.fraction0, _mm256_setzero_ps());
+        store8(local.fraction1, _mm256_setzero_ps());
+    }
     PixelQueue& queue = carry != nullptr ? carry->queue : local;
     if (carry != nullptr && queue.count != 0) {
         // Pixels of two pieces queued already, or of the other kernel: shaded first.

@@ -72,7 +72,7 @@ private:
     const kernels::FusedFill* m_fused = nullptr;
     // The quad kernels' pixels carried between the pieces of a tile
     // (FusedFill::triangle); empty whenever renderTile returns.
-    kernels::FusedQuadCarry m_carry;
+    kernels::FusedQuadCarry m_carry{};
     const VertexLayout* m_defaultsLayout = nullptr;  // batch defaults still to fill
     bool m_defaultsPointSprites = false;
 
