@@ -33,7 +33,18 @@ public:
     // tile, already inside the scissor), exactly those and with the colours
     // the batch path gives them; false (nothing drawn) when the rectangle is
     // too small to pay for the kernel's set-up: the batch path draws it.
-    bool triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r) const;
+    // `carry` (one per tile worker, or none): the quad kernels may leave a
+    // piece's last pixels there, to be shaded with the next piece's; they
+    // are written by the next piece, by a piece this call draws otherwise,
+    // or by finish -- which the caller must call before anything else
+    // writes the tile's colours and when the tile is done. Declining a
+    // triangle (false), it writes them itself.
+    bool triangle(const raster::PrimitiveSetup& p, const raster::Plane* planes, const PixelRect& r,
+                  FusedQuadCarry* carry = nullptr) const;
+    // Writes the pixels left in `carry`.
+    static void finish(FusedQuadCarry& carry) {
+        if (carry.queue.count != 0) carry.flush(carry);
+    }
 
     // Rectangles of fewer pixels go to the batch path (measured on the
     // geometry scene's triangles of a few pixels: the batch path is faster
@@ -62,10 +73,16 @@ public:
 
 private:
     void prepareAlphaQuads(const TextureLevel& level);
+    void assignSlots();
+    void copyPlanes(const raster::Plane* planes, bool quads, FusedPlane* out) const;
 
     FusedTarget m_target{};
     FusedKernelPair m_kernels{};      // the row kernels, or none (quad kernels only)
-    FusedKernelPair m_quadKernels{};  // or none
+    FusedQuadKernelPair m_quadKernels{};  // or none
+    // Whether the quad kernels may carry pixels to the next piece: no blend
+    // (no pixel reads a colour another may write) and set-up's planes read
+    // in place (a per-piece copy does not outlive the piece).
+    bool m_carry = false;
     FusedKey m_key{};
     FusedIsa m_isa = FusedIsa::Sse2;
     SampleOffset m_offset{};
@@ -78,6 +95,14 @@ private:
     int16_t m_specularPlane[3] = {-1, -1, -1};  // smooth planes, as m_smoothPlane
     int16_t m_specularFlat[3] = {-1, -1, -1};
     int16_t m_fogPlane = -1, m_fogFlat = -1;
+    // The kernels' planes (FusedTriangle::slots): set-up's, by index from the
+    // primitive's first plane when every plane the kernels read exists
+    // (m_direct); else a per-triangle copy (copyPlanes) with the constants of
+    // absent values, m_slots[k] = k. Copying showed as a third of the
+    // triangle's set-up in the textured scene.
+    uint16_t m_slots[kSlotCount] = {};
+    bool m_direct = false;
+    bool m_smooth[4] = {}, m_specularSmooth[3] = {}, m_fogSmooth = false;
     FusedQuadShading m_quadShading{};
     // Keep the sampled levels alive as long as the draw (they are the draw's).
     std::shared_ptr<const SampledTexture> m_texture, m_texture1;

@@ -242,27 +242,15 @@ inline __m256i shadeOpaque(const __m256 (&c)[4]) {
 template <FusedDepth D>
 constexpr bool kDepthWrites = D == FusedDepth::Less || D == FusedDepth::LessEqual;
 
-// The covered pixels that passed the depth test, queued in registers until
-// eight are there: each with its quad's level fractions; all with the same
-// plans (a pixel of another plan flushes the queue first).
-struct PixelQueue {
-    __m256i x, y;
-    __m256 fraction0, fraction1;
-    Plan plan0, plan1;
-    unsigned count;
-};
-
-// An empty queue, its registers zeroed one by one (an aggregate
-// initialisation became a rep stos, slow to start, once per triangle).
-inline void initQueue(PixelQueue& queue) {
-    queue.x = _mm256_setzero_si256();
-    queue.y = _mm256_setzero_si256();
-    queue.fraction0 = _mm256_setzero_ps();
-    queue.fraction1 = _mm256_setzero_ps();
-    queue.plan0 = Plan{0, 0.0f};
-    queue.plan1 = Plan{0, 0.0f};
-    queue.count = 0;
-}
+// The covered pixels that passed the depth test, queued until eight are
+// there: each with its quad's level fractions; all with the same plans (a
+// pixel of another plan flushes the queue first). In memory (it is passed
+// on by reference anyway), so that it can be carried to the next piece.
+using PixelQueue = FusedPixelQueue;
+inline __m256i load8(const int32_t (&v)[8]) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(v)); }
+inline __m256 load8(const float (&v)[8]) { return _mm256_load_ps(v); }
+inline void store8(int32_t (&v)[8], __m256i value) { _mm256_store_si256(reinterpret_cast<__m256i*>(v), value); }
+inline void store8(float (&v)[8], __m256 value) { _mm256_store_ps(v, value); }
 
 // Per 8-bit lane mask, the lanes that are set, first to last, as 3-bit
 // indices in nibbles (lane k of the result takes nibble k).
@@ -282,16 +270,48 @@ struct CompressTable {
 };
 constexpr CompressTable kCompress;
 
-template <bool kPerspective>
+// Plane `slot` (kSlotDiffuse...) of the triangle, where set-up wrote it.
+inline const FusedPlane& planeOf(const FusedTriangle& t, unsigned slot) { return t.planes[t.slots[slot]]; }
+
+// The planes' values at x, y: plane8, divided by 1/w where they are
+// smooth in perspective. kMixed: lanes [0, previousCount) are pixels of
+// `previous` (another piece of the same draw), with its planes and
+// reference point lane by lane -- the same operations per lane.
+template <bool kPerspective, bool kMixed = false>
 struct Interpolation {
+    const FusedTriangle& t;
+    const FusedTriangle* p;
+    __m256 mask;
     __m256 fx, fy, w;
-    Interpolation(const FusedTriangle& t, __m256i x, __m256i y)
-        : fx(_mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0))),
-          fy(_mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0))), w(_mm256_set1_ps(1.0f)) {
-        if constexpr (kPerspective) w = _mm256_div_ps(w, plane8(t.rhw, fx, fy));
+    Interpolation(const FusedTriangle& triangle, __m256i x, __m256i y, const FusedTriangle* previous = nullptr,
+                  unsigned previousCount = 0)
+        : t(triangle), p(previous) {
+        __m256 x0 = _mm256_set1_ps(t.x0), y0 = _mm256_set1_ps(t.y0);
+        if constexpr (kMixed) {
+            mask = _mm256_castsi256_ps(
+                _mm256_cmpgt_epi32(_mm256_set1_epi32(int32_t(previousCount)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+            x0 = _mm256_blendv_ps(x0, _mm256_set1_ps(p->x0), mask);
+            y0 = _mm256_blendv_ps(y0, _mm256_set1_ps(p->y0), mask);
+        }
+        fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), x0);
+        fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), y0);
+        w = _mm256_set1_ps(1.0f);
+        if constexpr (kPerspective) w = _mm256_div_ps(w, plane(kSlotRhw));
     }
-    __m256 operator()(const FusedPlane& p, bool smooth) const {
-        const __m256 a = plane8(p, fx, fy);
+    __m256 plane(unsigned slot) const {
+        const FusedPlane& a = planeOf(t, slot);
+        if constexpr (!kMixed) {
+            return plane8(a, fx, fy);
+        } else {
+            const FusedPlane& b = p->planes[t.slots[slot]];  // the same draw: the same slots
+            const __m256 pa = _mm256_blendv_ps(_mm256_set1_ps(a.a), _mm256_set1_ps(b.a), mask);
+            const __m256 pdx = _mm256_blendv_ps(_mm256_set1_ps(a.dadx), _mm256_set1_ps(b.dadx), mask);
+            const __m256 pdy = _mm256_blendv_ps(_mm256_set1_ps(a.dady), _mm256_set1_ps(b.dady), mask);
+            return _mm256_add_ps(_mm256_add_ps(pa, _mm256_mul_ps(pdx, fx)), _mm256_mul_ps(pdy, fy));
+        }
+    }
+    __m256 operator()(unsigned slot, bool smooth) const {
+        const __m256 a = plane(slot);
         return kPerspective && smooth ? _mm256_mul_ps(a, w) : a;
     }
 };
@@ -299,27 +319,27 @@ struct Interpolation {
 // Interpolation, sampling, shading and output of the first n (1..8)
 // pixels of x, y (the other lanes hold earlier pixels of the triangle:
 // computed, never written).
-template <bool kPerspective>
-void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, __m256i x, __m256i y,
-                 __m256 fraction0, __m256 fraction1, unsigned n) {
+template <bool kPerspective, bool kMixed>
+void shadeLanes(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, __m256i x, __m256i y,
+                __m256 fraction0, __m256 fraction1, unsigned n) {
     const FusedQuadShading& q = *t.quads;
     const __m256 one = _mm256_set1_ps(1.0f);
-    const Interpolation<kPerspective> attribute(t, x, y);
+    const Interpolation<kPerspective, kMixed> attribute(t, x, y, queue.previousTriangle, queue.previous);
     __m256 c[4];
     __m256 tex[4];
-    sample(q.stage[0], queue.plan0, fraction0, attribute(t.uv[0], true), attribute(t.uv[1], true), tex);
+    sample(q.stage[0], Plan{queue.plan0, 0.0f}, fraction0, attribute(kSlotU, true), attribute(kSlotV, true), tex);
     // Stage 0 MODULATE(TEXTURE, DIFFUSE), clamped; alpha the product of the
     // alphas the alpha operation reads (saturated by the output).
-    for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(t.channel[ch], t.smooth[ch])));
+    for (unsigned ch = 0; ch < 3; ++ch) c[ch] = sat8(_mm256_mul_ps(tex[ch], attribute(kSlotDiffuse + ch, t.smooth[ch])));
     // Alpha only where the output reads it (a blend, an alpha target).
     const bool alphaOut = q.blend != FusedBlend::Off || q.alphaTarget;
     c[3] = one;
     if (alphaOut) {
-        const __m256 diffuseAlpha = attribute(t.channel[3], t.smooth[3]);
+        const __m256 diffuseAlpha = attribute(kSlotDiffuse + 3, t.smooth[3]);
         c[3] = _mm256_mul_ps(target.texture.textureAlpha ? tex[3] : one, target.texture.diffuseAlpha ? diffuseAlpha : one);
     }
     if (q.secondStage) {
-        sample(q.stage[1], queue.plan1, fraction1, attribute(t.uv1[0], true), attribute(t.uv1[1], true), tex);
+        sample(q.stage[1], Plan{queue.plan1, 0.0f}, fraction1, attribute(kSlotU1, true), attribute(kSlotV1, true), tex);
         for (unsigned ch = 0; ch < 3; ++ch) {
             const __m256 m = _mm256_mul_ps(tex[ch], c[ch]);
             c[ch] = sat8(q.modulate2x ? _mm256_mul_ps(m, _mm256_set1_ps(2.0f)) : m);
@@ -328,12 +348,12 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     if (q.specular) {
         // MINPS then MAXPS, as pixel_shading.cpp (NaN reads 1).
         for (unsigned ch = 0; ch < 3; ++ch) {
-            const __m256 sum = _mm256_add_ps(c[ch], attribute(t.specular[ch], t.specularSmooth[ch]));
+            const __m256 sum = _mm256_add_ps(c[ch], attribute(kSlotSpecular + ch, t.specularSmooth[ch]));
             c[ch] = _mm256_max_ps(_mm256_min_ps(sum, one), _mm256_setzero_ps());
         }
     }
     if (q.fog) {
-        const __m256 k = sat8(attribute(t.fog, t.fogSmooth));
+        const __m256 k = sat8(attribute(kSlotFog, t.fogSmooth));
         const __m256 rest = _mm256_sub_ps(one, k);
         for (unsigned ch = 0; ch < 3; ++ch) {
             c[ch] = _mm256_add_ps(_mm256_mul_ps(k, c[ch]), _mm256_mul_ps(rest, _mm256_set1_ps(q.fogColor[ch])));
@@ -350,15 +370,35 @@ void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQ
     alignas(32) int32_t at[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(pixels), alphaOut ? shade(q, c, old) : shadeOpaque(c));
     _mm256_store_si256(reinterpret_cast<__m256i*>(at), offsets);
-    for (unsigned k = 0; k < n; ++k) std::memcpy(target.color + uint32_t(at[k]), &pixels[k], 4);
+    // The target pointer in a local (each store may alias the target's
+    // fields); a full register without a count test per pixel.
+    uint8_t* const color = target.color;
+    if (n == 8) {
+        for (unsigned k = 0; k < 8; ++k) std::memcpy(color + uint32_t(at[k]), &pixels[k], 4);
+    } else {
+        for (unsigned k = 0; k < n; ++k) std::memcpy(color + uint32_t(at[k]), &pixels[k], 4);
+    }
+}
+
+// Registers with carried lanes (FusedQuadCarry) take their planes lane by lane.
+template <bool kPerspective>
+inline void shadePixels(const FusedTarget& target, const FusedTriangle& t, const PixelQueue& queue, __m256i x,
+                        __m256i y, __m256 fraction0, __m256 fraction1, unsigned n) {
+    if (queue.previous != 0) {
+        shadeLanes<kPerspective, true>(target, t, queue, x, y, fraction0, fraction1, n);
+    } else {
+        shadeLanes<kPerspective, false>(target, t, queue, x, y, fraction0, fraction1, n);
+    }
 }
 
 template <bool kPerspective>
 void flush(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue) {
     if (queue.count != 0) {
-        shadePixels<kPerspective>(target, t, queue, queue.x, queue.y, queue.fraction0, queue.fraction1, queue.count);
+        shadePixels<kPerspective>(target, t, queue, load8(queue.x), load8(queue.y), load8(queue.fraction0),
+                                  load8(queue.fraction1), queue.count);
     }
     queue.count = 0;
+    queue.previous = 0;
 }
 
 // Appends the lanes `bits` of x, y and the fractions to the queue (whose
@@ -378,22 +418,25 @@ void push(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, 
     const __m256 rf0 = _mm256_permutevar8x32_ps(fraction0, index), rf1 = _mm256_permutevar8x32_ps(fraction1, index);
     const __m256i behind = _mm256_cmpgt_epi32(lanes, _mm256_sub_epi32(count, _mm256_set1_epi32(1)));
     const __m256 mask = _mm256_castsi256_ps(behind);
-    const __m256i fx = _mm256_blendv_epi8(queue.x, rx, behind), fy = _mm256_blendv_epi8(queue.y, ry, behind);
-    const __m256 ff0 = _mm256_blendv_ps(queue.fraction0, rf0, mask), ff1 = _mm256_blendv_ps(queue.fraction1, rf1, mask);
+    const __m256i fx = _mm256_blendv_epi8(load8(queue.x), rx, behind), fy = _mm256_blendv_epi8(load8(queue.y), ry, behind);
+    const __m256 ff0 = _mm256_blendv_ps(load8(queue.fraction0), rf0, mask),
+                 ff1 = _mm256_blendv_ps(load8(queue.fraction1), rf1, mask);
     const unsigned total = queue.count + unsigned(__builtin_popcount(unsigned(bits)));
     if (total >= 8) {
         shadePixels<kPerspective>(target, t, queue, fx, fy, ff0, ff1, 8);
-        // The lanes that did not fit are the rotated lanes in front.
-        queue.x = rx;
-        queue.y = ry;
-        queue.fraction0 = rf0;
-        queue.fraction1 = rf1;
+        // The lanes that did not fit are the rotated lanes in front (the
+        // current piece's).
+        queue.previous = 0;
+        store8(queue.x, rx);
+        store8(queue.y, ry);
+        store8(queue.fraction0, rf0);
+        store8(queue.fraction1, rf1);
         queue.count = total - 8;
     } else {
-        queue.x = fx;
-        queue.y = fy;
-        queue.fraction0 = ff0;
-        queue.fraction1 = ff1;
+        store8(queue.x, fx);
+        store8(queue.y, fy);
+        store8(queue.fraction0, ff0);
+        store8(queue.fraction1, ff1);
         queue.count = total;
     }
 }
@@ -409,14 +452,16 @@ struct QuadPair {
 // The plans of one stage for up to four pairs of quads: their lengths
 // packed two lanes per pair (quad 0's, quad 1's), so that one level of
 // detail and one plan choice serve eight quads.
+// always_inline (and fixedPlans): g++ 12 otherwise calls them out of line
+// since the planes are read through FusedTriangle::slots.
 template <bool kPerspective>
-inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const FusedPlane (&uv)[2], QuadPair* pairs,
+__attribute__((always_inline)) inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, unsigned uSlot, QuadPair* pairs,
                       unsigned count, unsigned stage) {
     auto plansOf = [&](unsigned i) { return stage == 0 ? pairs[i].p0 : pairs[i].p1; };
     __m256 packed = _mm256_set1_ps(1.0f);  // lanes of absent pairs: computed, not read
     for (unsigned i = 0; i < count; ++i) {
         const Interpolation<kPerspective> attribute(t, pairs[i].x, pairs[i].y);
-        const __m256 major = majorLengths(s, attribute(uv[0], true), attribute(uv[1], true));
+        const __m256 major = majorLengths(s, attribute(uSlot, true), attribute(uSlot + 1, true));
         // lane 0 to lane 2i, lane 4 to lane 2i + 1
         const __m256i to = _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4);
         const __m256 moved = _mm256_permutevar8x32_ps(major, to);
@@ -437,52 +482,88 @@ inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, const 
 // The plans of the stages that take a level of detail; the others' plans
 // were set once per triangle (fixedPlans).
 template <bool kPerspective>
-inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
+__attribute__((always_inline)) inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
     const FusedQuadShading& q = *t.quads;
-    if (q.stage[0].needsLod) planStage<kPerspective>(t, q.stage[0], t.uv, pairs, count, 0);
-    if (q.secondStage && q.stage[1].needsLod) planStage<kPerspective>(t, q.stage[1], t.uv1, pairs, count, 1);
+    if (q.stage[0].needsLod) planStage<kPerspective>(t, q.stage[0], kSlotU, pairs, count, 0);
+    if (q.secondStage && q.stage[1].needsLod) planStage<kPerspective>(t, q.stage[1], kSlotU1, pairs, count, 1);
 }
 
-// The plans that do not depend on the quad (no level of detail; stage 1
-// absent), written into every pair once per triangle: written per group
+// The plans that do not depend on the quad (a stage without a level of
+// detail), written into every pair once per triangle: written per group
 // of pairs, each plan's two fields were stored apart and read back as one,
-// a store-forwarding stall per pair.
+// a store-forwarding stall per pair. The others are written by planPairs
+// before they are read; stage 1's are not read without a stage 1.
 template <unsigned N>
-inline void fixedPlans(const FusedQuadShading& q, QuadPair (&pairs)[N]) {
+__attribute__((always_inline)) inline void fixedPlans(const FusedQuadShading& q, QuadPair (&pairs)[N]) {
     auto fixed = [](const FusedStageTexture& s) { return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear); };
-    const Plan none{0, 0.0f};
-    const bool lod0 = q.stage[0].needsLod, lod1 = q.secondStage && q.stage[1].needsLod;
-    const Plan p0 = lod0 ? none : fixed(q.stage[0]);
-    const Plan p1 = lod1 || !q.secondStage ? none : fixed(q.stage[1]);
-    for (QuadPair& pair : pairs) {
-        pair.p0[0] = p0;
-        pair.p0[1] = p0;
-        pair.p1[0] = p1;
-        pair.p1[1] = p1;
+    if (!q.stage[0].needsLod) {
+        const Plan p0 = fixed(q.stage[0]);
+        for (QuadPair& pair : pairs) pair.p0[0] = pair.p0[1] = p0;
+    }
+    if (q.secondStage && !q.stage[1].needsLod) {
+        const Plan p1 = fixed(q.stage[1]);
+        for (QuadPair& pair : pairs) pair.p1[0] = pair.p1[1] = p1;
     }
 }
 
 // The pair's pixels into the queue.
 template <bool kPerspective>
-void queuePair(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, const QuadPair& pair) {
+__attribute__((always_inline)) inline void queuePair(const FusedTarget& target, const FusedTriangle& t,
+                                                     PixelQueue& queue, const QuadPair& pair) {
     const Plan(&p0)[2] = pair.p0;
     const Plan(&p1)[2] = pair.p1;
+    // Stage 1's plans exist only with a stage 1 (fixedPlans).
+    const bool second = t.quads->secondStage;
     const __m256 fraction0 = _mm256_setr_m128(_mm_set1_ps(p0[0].fraction), _mm_set1_ps(p0[1].fraction));
-    const __m256 fraction1 = _mm256_setr_m128(_mm_set1_ps(p1[0].fraction), _mm_set1_ps(p1[1].fraction));
-    const bool same = p0[0].key == p0[1].key && p1[0].key == p1[1].key;
+    const __m256 fraction1 =
+        second ? _mm256_setr_m128(_mm_set1_ps(p1[0].fraction), _mm_set1_ps(p1[1].fraction)) : _mm256_setzero_ps();
+    const bool same = p0[0].key == p0[1].key && (!second || p1[0].key == p1[1].key);
     for (unsigned h = 0; h < 2; ++h) {
         // Both quads at once where they share their plans.
         const int part = same ? pair.bits : pair.bits & (0x0F << (4 * h));
         if (part == 0) continue;
         const unsigned from = same ? ((pair.bits & 0x0F) ? 0u : 1u) : h;
-        if (queue.count != 0 && (p0[from].key != queue.plan0.key || p1[from].key != queue.plan1.key)) {
+        if (queue.count != 0 && (p0[from].key != queue.plan0 || (second && p1[from].key != queue.plan1))) {
             flush<kPerspective>(target, t, queue);
         }
-        queue.plan0 = p0[from];
-        queue.plan1 = p1[from];
+        queue.plan0 = p0[from].key;
+        if (second) queue.plan1 = p1[from].key;
         push<kPerspective>(target, t, queue, pair.x, pair.y, fraction0, fraction1, part);
         if (same) break;
     }
+}
+
+// The plans of pairs[0, count), then their pixels into the queue, in
+// order: one call per group of pairs (a call per pair, and one more for
+// the plans, cost about 25 instructions of entry and exit each; inlined
+// into the walk, queuePair cost more in registers).
+template <bool kPerspective>
+void queuePairs(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, QuadPair* pairs,
+                unsigned count) {
+    planPairs<kPerspective>(t, pairs, count);
+    for (unsigned i = 0; i < count; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
+}
+
+template <bool kPerspective>
+void flushCarry(FusedQuadCarry& carry) {
+    flush<kPerspective>(*carry.target, carry.queued, carry.queue);
+}
+
+// At the end of piece t with pixels left in the carry's queue: whose they are.
+template <bool kPerspective>
+void carryOn(const FusedTarget& target, const FusedTriangle& t, FusedQuadCarry& carry) {
+    // What the shading reads (the whole triangle copied cost more).
+    FusedTriangle& q = carry.queued;
+    q.planes = t.planes;
+    q.slots = t.slots;
+    q.x0 = t.x0;
+    q.y0 = t.y0;
+    std::memcpy(q.smooth, t.smooth, sizeof q.smooth);
+    std::memcpy(q.specularSmooth, t.specularSmooth, sizeof q.specularSmooth);
+    q.fogSmooth = t.fogSmooth;
+    q.quads = t.quads;
+    carry.target = &target;
+    carry.flush = &flushCarry<kPerspective>;
 }
 
 // Covers and depth-tests the triangle's quads two at a time (lanes TL, TR,
@@ -492,7 +573,7 @@ void queuePair(const FusedTarget& target, const FusedTriangle& t, PixelQueue& qu
 // taken back to back: each is a long dependent chain, and independent
 // chains overlap.
 template <FusedDepth D, bool kPerspective>
-void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
+void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCarry* carry) {
     const __m256i laneX = _mm256_setr_epi32(0, 1, 0, 1, 2, 3, 2, 3);
     const __m256i laneY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
@@ -501,15 +582,33 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     const bool small = t.coverage != 0;
     const __m256i laneBit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     const __m256i top = _mm256_set1_epi32(t.top - 1), bottom = _mm256_set1_epi32(t.bottom);
-    PixelQueue queue;
-    initQueue(queue);
+    PixelQueue local;
+    if (carry == nullptr) {
+        // Lanes past the count are computed, never written: zeros.
+        store8(local.x, _mm256_setzero_si256());
+        store8(local.y, _mm256_setzero_si256());
+        store8(local.fraction0, _mm256_setzero_ps());
+        store8(local.fraction1, _mm256_setzero_ps());
+    }
+    PixelQueue& queue = carry != nullptr ? carry->queue : local;
+    if (carry != nullptr && queue.count != 0) {
+        // Pixels of two pieces queued already, or of the other kernel: shaded first.
+        if (queue.previous != 0 || carry->flush != &flushCarry<kPerspective>) carry->flush(*carry);
+        if (queue.count != 0) {
+            // What the mixed interpolation reads of the piece before.
+            carry->previous.planes = carry->queued.planes;
+            carry->previous.x0 = carry->queued.x0;
+            carry->previous.y0 = carry->queued.y0;
+            queue.previous = queue.count;
+            queue.previousTriangle = &carry->previous;
+        }
+    }
     constexpr unsigned kPairs = 4;  // measured: 8 was slower (more state live)
     QuadPair pairs[kPairs];
     fixedPlans(*t.quads, pairs);
     unsigned pairCount = 0;
     auto drain = [&] {
-        planPairs<kPerspective>(t, pairs, pairCount);
-        for (unsigned i = 0; i < pairCount; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
+        queuePairs<kPerspective>(target, t, queue, pairs, pairCount);
         pairCount = 0;
     };
     auto add = [&](__m256i x, __m256i y, int bits) {
@@ -552,18 +651,30 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
         rowStep[e] = _mm256_set1_epi32(int32_t(uint32_t(dx) * 2u));
         columnStep[e] = _mm256_set1_epi32(int32_t(uint32_t(dy) * 4u));
     }
-    for (int32_t qy = y0; qy < t.bottom; qy += 2) {
+    // What the loops read, in locals: the depth stores may alias the
+    // triangle's and target's fields, which were read again after each.
+    const int32_t rightEnd = t.right, bottomEnd = t.bottom;
+    const uint64_t coverage = t.coverage;
+    uint8_t* const depthBits = target.depth;
+    const uint32_t depthPitch = target.depthPitch;
+    const FusedPlane depthPlane = D != FusedDepth::None ? planeOf(t, kSlotDepth) : FusedPlane{};
+    const __m256 depthA = _mm256_set1_ps(depthPlane.a), depthDx = _mm256_set1_ps(depthPlane.dadx),
+                 depthDy = _mm256_set1_ps(depthPlane.dady), originX = _mm256_set1_ps(t.x0);
+    for (int32_t qy = y0; qy < bottomEnd; qy += 2) {
         const __m256i y = _mm256_add_epi32(_mm256_set1_epi32(qy), laneY);
         const __m256i rows = _mm256_and_si256(_mm256_cmpgt_epi32(y, top), _mm256_cmpgt_epi32(bottom, y));
-        [[maybe_unused]] __m256 fy;
-        if constexpr (D != FusedDepth::None) fy = _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0));
+        // plane8's row term dady * fy, the same for the row's quads.
+        [[maybe_unused]] __m256 depthRowTerm;
+        if constexpr (D != FusedDepth::None) {
+            depthRowTerm = _mm256_mul_ps(depthDy, _mm256_sub_ps(_mm256_cvtepi32_ps(y), _mm256_set1_ps(t.y0)));
+        }
         __m256i edge[3];
         for (uint32_t e = 0; e < 3; ++e) {
             edge[e] = rowEdge[e];
             rowEdge[e] = _mm256_add_epi32(rowEdge[e], rowStep[e]);
         }
-        uint8_t* depthRow = D != FusedDepth::None ? target.depth + size_t(qy) * target.depthPitch : nullptr;
-        for (int32_t qx = x0; qx < t.right; qx += 4) {
+        uint8_t* depthRow = D != FusedDepth::None ? depthBits + size_t(qy) * depthPitch : nullptr;
+        for (int32_t qx = x0; qx < rightEnd; qx += 4) {
             const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(qx), laneX);
             const __m256i inRect =
                 _mm256_and_si256(rows, _mm256_and_si256(_mm256_cmpgt_epi32(x, left), _mm256_cmpgt_epi32(right, x)));
@@ -572,7 +683,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 // Rows qy, qy + 1 and columns qx to qx + 3 of the bits, as
                 // lanes TL, TR, BL, BR of two quads (inside the rectangle).
                 const int32_t at = 8 * (qy - y0) + (qx - x0);
-                const uint32_t upper = uint32_t(t.coverage >> at) & 0xFu, lower = uint32_t(t.coverage >> (at + 8)) & 0xFu;
+                const uint32_t upper = uint32_t(coverage >> at) & 0xFu, lower = uint32_t(coverage >> (at + 8)) & 0xFu;
                 const uint32_t lanes = (upper & 3u) | (lower & 3u) << 2 | (upper >> 2) << 4 | (lower >> 2) << 6;
                 if (lanes == 0) continue;
                 pass = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int32_t(lanes)), laneBit), laneBit);
@@ -587,10 +698,12 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
             }
 
             if constexpr (D != FusedDepth::None) {
-                const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), _mm256_set1_ps(t.x0));
+                const __m256 fx = _mm256_sub_ps(_mm256_cvtepi32_ps(x), originX);
                 uint8_t* depthAt = depthRow + size_t(qx) * 4;
-                const __m256i stored = load2(depthAt, target.depthPitch, inRect);
-                const __m256i z = quantizeDepth24(plane8(t.depth, fx, fy));
+                const __m256i stored = load2(depthAt, depthPitch, inRect);
+                // plane8's operations in its order.
+                const __m256 depth = _mm256_add_ps(_mm256_add_ps(depthA, _mm256_mul_ps(depthDx, fx)), depthRowTerm);
+                const __m256i z = quantizeDepth24(depth);
                 const __m256i s = _mm256_srli_epi32(stored, 8);
                 const __m256i zPass = D == FusedDepth::Less || D == FusedDepth::LessNoWrite
                                           ? _mm256_cmpgt_epi32(s, z)
@@ -600,7 +713,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
                 if constexpr (kDepthWrites<D>) {
                     const __m256i written =
                         _mm256_or_si256(_mm256_and_si256(stored, _mm256_set1_epi32(0xFF)), _mm256_slli_epi32(z, 8));
-                    store2(depthAt, target.depthPitch, pass, written);
+                    store2(depthAt, depthPitch, pass, written);
                 }
             }
             const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
@@ -614,17 +727,21 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t) {
     }
     if (waitingBits != 0) add(waitingX, waitingY, waitingBits);
     drain();
-    flush<kPerspective>(target, t, queue);
+    if (carry == nullptr) {
+        flush<kPerspective>(target, t, queue);
+    } else if (queue.count != 0) {
+        carryOn<kPerspective>(target, t, *carry);
+    }
 }
 
 template <FusedDepth D>
-FusedKernelPair pairFor() {
+FusedQuadKernelPair pairFor() {
     return {&quadTriangle<D, false>, &quadTriangle<D, true>};
 }
 
 }  // namespace
 
-FusedKernelPair fusedQuadKernelsAvx2(FusedDepth depth) {
+FusedQuadKernelPair fusedQuadKernelsAvx2(FusedDepth depth) {
     switch (depth) {
         case FusedDepth::None: return pairFor<FusedDepth::None>();
         case FusedDepth::Less: return pairFor<FusedDepth::Less>();
@@ -640,7 +757,7 @@ FusedKernelPair fusedQuadKernelsAvx2(FusedDepth depth) {
 #else
 
 namespace d3d8cpu::pipeline::kernels {
-FusedKernelPair fusedQuadKernelsAvx2(FusedDepth) { return {nullptr, nullptr}; }
+FusedQuadKernelPair fusedQuadKernelsAvx2(FusedDepth) { return {nullptr, nullptr}; }
 }  // namespace d3d8cpu::pipeline::kernels
 
 #endif

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <span>
 
+#include "pipeline/kernels/fused_fill_kernel.h"
 #include "pipeline/output/sample_batch.h"
 #include "pipeline/pixel/pixel_batch.h"
 #include "pipeline/raster/interpolation_layout.h"
@@ -37,7 +38,7 @@ public:
     // Triangles go to `fused` (the draw's fused fill, shared read-only by
     // every worker) instead of the batches, unless it declines one (small
     // ones); null: the batch path.
-    void setFusedFill(const kernels::FusedFill* fused) { m_fused = fused; }
+    void setFusedFill(const kernels::FusedFill* fused);
     // fillBatchDefaults(layout, pointSprites, batch()) before the first
     // primitive that takes the batch path, not at all when the fused fill
     // takes every one (`layout` must outlive the rendering).
@@ -69,6 +70,9 @@ private:
     const RasterState& m_state;
     BatchSink m_sink;
     const kernels::FusedFill* m_fused = nullptr;
+    // The quad kernels' pixels carried between the pieces of a tile
+    // (FusedFill::triangle); empty whenever renderTile returns.
+    kernels::FusedQuadCarry m_carry{};
     const VertexLayout* m_defaultsLayout = nullptr;  // batch defaults still to fill
     bool m_defaultsPointSprites = false;
 
