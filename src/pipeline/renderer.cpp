@@ -45,15 +45,15 @@ int64_t boundsArea(const raster::SetupBuffer& setup, int64_t limit) {
     return area;
 }
 
+}  // namespace
+
 // A tile rasteriser built on first use. std::optional would value-initialise,
-// that is zero, every part's batch memory (about 28 KB for kMaxParts parts)
-// once per draw and thread: a tenth of small_draws' time.
-class LazyRasterizer {
+// that is zero, every part's batch memory (about 3.5 KB a part) once per
+// batch and thread: a tenth of small_draws' time when it was per draw.
+class Renderer::LazyRasterizer {
 public:
     LazyRasterizer() {}
-    ~LazyRasterizer() {
-        if (m_built) m_value.~TileRasterizer();
-    }
+    ~LazyRasterizer() { reset(); }
     LazyRasterizer(const LazyRasterizer&) = delete;
     LazyRasterizer& operator=(const LazyRasterizer&) = delete;
 
@@ -64,6 +64,10 @@ public:
         new (&m_value) raster::TileRasterizer(std::forward<Args>(args)...);
         m_built = true;
     }
+    void reset() {
+        if (m_built) m_value.~TileRasterizer();
+        m_built = false;
+    }
 
 private:
     union {
@@ -72,20 +76,18 @@ private:
     bool m_built = false;
 };
 
-}  // namespace
-
-// What every thread rendering the draw's tiles reads; nothing in it changes
+// What every thread rendering the batch's tiles reads; nothing in it changes
 // while the tiles render but the cursors.
 struct Renderer::TileWork {
-    const Part* parts;
+    const std::unique_ptr<Part>* parts;
+    const uint32_t* partDraw;
+    BatchDraw* draws;
     unsigned partCount;
+    const std::vector<uint32_t>* tileParts;  // per tile, with more than one part
     std::span<const uint32_t> tiles;
     const raster::DrawInterpolation& interpolation;
-    const DrawCall& draw;
-    const VertexLayout& layout;
-    PixelStages stages;
-    const kernels::FusedFill* fused;  // null: every primitive through the batch path
-    const std::vector<uint32_t>* own = nullptr;  // pool draws: each owner's tiles
+    const std::unique_ptr<LazyRasterizer[]>* rasterizers;  // per participant, one per part
+    const std::vector<uint32_t>* own = nullptr;  // pool batches: each owner's tiles
     core::OwnerCursor* cursors = nullptr;
     unsigned owners = 0;
 
@@ -93,32 +95,45 @@ struct Renderer::TileWork {
     // Each thread has its own rasterisers (all the mutable state of a tile,
     // one per part), so a tile is one thread's at a time.
     void operator()(unsigned participant) {
-        LazyRasterizer rasterizers[kMaxParts];
+        LazyRasterizer* mine = rasterizers[participant].get();
         core::takeOwnedFirst(cursors, owners, participant, [&](unsigned owner, uint32_t i) {
             if (i >= own[owner].size()) return false;
-            renderTile(rasterizers, own[owner][i]);
+            renderTile(mine, own[owner][i]);
             return true;
         });
+        release(mine);
     }
-    // Every tile on the calling thread (a draw rendered inline): no atomic
+    // Every tile on the calling thread (a batch rendered inline): no atomic
     // per tile, which after the kernels' stores was most of this loop's time.
     void renderInline() {
-        LazyRasterizer rasterizers[kMaxParts];
-        for (uint32_t tile : tiles) renderTile(rasterizers, tile);
+        LazyRasterizer* mine = rasterizers[0].get();
+        for (uint32_t tile : tiles) renderTile(mine, tile);
+        release(mine);
     }
 
-    void renderTile(LazyRasterizer (&rasterizers)[kMaxParts], uint32_t tile) {
-        const PixelRect rect = parts[0].bins.tileRect(tile);
-        for (unsigned p = 0; p < partCount; ++p) {
-            const auto primitives = parts[p].bins.primitives(tile);
-            if (primitives.empty()) continue;
-            if (!rasterizers[p]) {
-                rasterizers[p].emplace(parts[p].setup, interpolation, draw.raster, pixelStagesSink(stages));
-                rasterizers[p]->deferBatchDefaults(layout, draw.raster.pointSprite);
-                if (fused) rasterizers[p]->setFusedFill(fused);
-            }
-            rasterizers[p]->renderTile(rect, primitives);
+    void renderTile(LazyRasterizer* rasterizers, uint32_t tile) {
+        const PixelRect rect = parts[0]->bins.tileRect(tile);
+        if (partCount == 1) {
+            renderPart(rasterizers, 0, rect, tile);
+            return;
         }
+        for (uint32_t p : tileParts[tile]) renderPart(rasterizers, p, rect, tile);
+    }
+    void renderPart(LazyRasterizer* rasterizers, uint32_t p, const PixelRect& rect, uint32_t tile) {
+        const Part& part = *parts[p];
+        const auto primitives = part.bins.primitives(tile);
+        if (primitives.empty()) return;
+        LazyRasterizer& r = rasterizers[p];
+        if (!r) {
+            BatchDraw& d = draws[partDraw[p]];
+            r.emplace(part.setup, interpolation, d.draw->raster, pixelStagesSink(d.stages));
+            r->deferBatchDefaults(d.layout, d.draw->raster.pointSprite);
+            if (d.fused) r->setFusedFill(d.fused);
+        }
+        r->renderTile(rect, primitives);
+    }
+    void release(LazyRasterizer* rasterizers) const {
+        for (unsigned p = 0; p < partCount; ++p) rasterizers[p].reset();
     }
 };
 
@@ -129,8 +144,12 @@ Renderer::Renderer(const RendererOptions& options) : m_reference(options.referen
         m_ownTiles.resize(m_pool->participants());
         m_cursors = std::make_unique<core::OwnerCursor[]>(m_pool->participants());
     }
-    m_parts.resize(threads > 1 ? kMaxParts : 1);
+    for (unsigned p = 0; p < this->threads(); ++p) m_rasterizers.push_back(std::make_unique<LazyRasterizer[]>(kBatchParts));
+    m_batch.reserve(kBatchParts);
+    m_partDraw.reserve(kBatchParts);
 }
+
+Renderer::~Renderer() = default;
 
 const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& layout, const RasterState& state) {
     auto& cache = m_interpolation;
@@ -138,6 +157,7 @@ const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& 
     static_assert(std::has_unique_object_representations_v<VertexLayout>);
     if (!cache.valid || std::memcmp(&cache.layout, &layout, sizeof layout) != 0 ||
         cache.flatShading != state.flatShading || cache.pointSprite != state.pointSprite) {
+        keepForBatch(cache.batch);
         cache.value = raster::makeInterpolation(layout, state);
         cache.layout = layout;
         cache.flatShading = state.flatShading;
@@ -148,7 +168,7 @@ const raster::DrawInterpolation& Renderer::interpolationFor(const VertexLayout& 
     return cache.value;
 }
 
-const Renderer::PixelEntry& Renderer::pixelFor(const DrawCall& draw) {
+Renderer::PixelEntry& Renderer::pixelFor(const DrawCall& draw) {
     const uint64_t version = draw.versions.pixel;
     if (version != 0) {
         for (unsigned k = 0; k < kPixelEntries; ++k) {
@@ -160,6 +180,7 @@ const Renderer::PixelEntry& Renderer::pixelFor(const DrawCall& draw) {
         }
     }
     PixelEntry& e = m_pixel[m_pixelNext];
+    keepForBatch(e.batch);
     m_pixelLast = m_pixelNext;
     m_pixelNext = (m_pixelNext + 1) % kPixelEntries;
     e.shading.reset();
@@ -173,6 +194,7 @@ const Renderer::PixelEntry& Renderer::pixelFor(const DrawCall& draw) {
 const output::OutputStage& Renderer::outputStageFor(const DrawCall& draw) {
     const uint64_t version = draw.versions.output;
     if (version == 0 || version != m_output.version || !m_output.stage) {
+        keepForBatch(m_output.batch);
         m_output.stage.reset();
         m_output.state = draw.output;
         m_output.stage.emplace(m_output.state, m_reference);
@@ -196,6 +218,7 @@ const kernels::FusedFill* Renderer::fusedFillFor(const DrawCall& draw, const ras
         }
     }
     FusedEntry& e = m_fused[m_fusedNext];
+    keepForBatch(e.batch);
     m_fusedLast = m_fusedNext;
     m_fusedNext = (m_fusedNext + 1) % kPixelEntries;
     e.fill = kernels::FusedFill::choose(draw, interpolation, m_reference);
@@ -231,6 +254,43 @@ void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_
 }
 
 DrawOutcome Renderer::draw(const DrawCall& draw) {
+    const DrawOutcome outcome = prepare(draw);
+    flush();
+    return outcome;
+}
+
+// Whether a draw taking `parts` parts may join the batch: the same target
+// and depth buffer (the batch's tiles are theirs) and room in the batch.
+bool Renderer::joins(const DrawCall& draw, unsigned parts) const {
+    if (m_batch.empty()) return true;
+    const OutputState& batch = m_batch.front().draw->output;
+    return m_partsUsed + parts <= kBatchParts && draw.output.color.memory == batch.color.memory &&
+           draw.output.color.offset == batch.color.offset && draw.output.depthStencil.memory == batch.depthStencil.memory &&
+           draw.output.depthStencil.offset == batch.depthStencil.offset;
+}
+
+namespace {
+
+// A draw sampling the memory it renders into (a texture level that is also
+// its render target or depth buffer).
+bool samplesTarget(const DrawCall& draw) {
+    for (const TextureStage& stage : draw.pixel.stages) {
+        if (!stage.texture) continue;
+        for (const TextureLevel& level : stage.texture->levels)
+            if (level.memory == draw.output.color.memory ||
+                (draw.output.depthStencil && level.memory == draw.output.depthStencil.memory))
+                return true;
+    }
+    return false;
+}
+
+size_t setupBytes(const raster::SetupBuffer& setup) {
+    return setup.primitives.size() * sizeof(raster::PrimitiveSetup) + setup.planes.size() * sizeof(raster::Plane);
+}
+
+}  // namespace
+
+DrawOutcome Renderer::prepare(const DrawCall& draw) {
     const OutputState& target = draw.output;
     if (!target.color || draw.raster.scissor.empty()) return {};
 
@@ -238,19 +298,34 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     // a range of the draw's primitives, taken by one participant), from
     // assembly to bins without waiting for the other parts.
     const bool parted = m_pool && draw.input.primitiveCount >= kPartedSetupPrimitives;
+    const unsigned parts = parted ? kMaxParts : 1;
+    // A draw sampling its own target reads other tiles' pixels: it renders
+    // in a batch of its own, as every draw did before batches.
+    const bool selfSampling = samplesTarget(draw);
+    if (selfSampling || !joins(draw, parts)) flush();
     DeferredAssembly deferred;
     processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
+    // The per-draw objects, found in (or added to) the renderer's caches; an
+    // entry replaced that the batch uses renders the batch first (the
+    // geometry above is not the batch's), so these come before set-up.
     const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
     // The pixel shading (kept while the pixel version is known: the draw's
     // pixel state is then not read at all) and D3DRS_WRAPn.
-    const PixelEntry& pixel = pixelFor(draw);
+    PixelEntry& pixel = pixelFor(draw);
+    const output::OutputStage& output = outputStageFor(draw);
+    const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
+    m_interpolation.batch = m_batchSerial;
+    pixel.batch = m_batchSerial;
+    m_output.batch = m_batchSerial;
+    m_fused[m_fusedLast].batch = m_batchSerial;
     const PixelState* wrap = pixel.wrap ? &pixel.state : nullptr;
 
+    while (m_parts.size() < m_partsUsed + parts) m_parts.push_back(std::make_unique<Part>());
+    const std::unique_ptr<Part>* mine = m_parts.data() + m_partsUsed;
     const size_t count = parted ? deferred.input.primitiveCount : raster::primitiveCount(m_primitives);
-    const unsigned parts = parted ? unsigned(m_parts.size()) : 1;
     auto setUpPart = [&](unsigned p) {
-        Part& part = m_parts[p];
+        Part& part = *mine[p];
         part.setup.clear();
         const uint32_t first = uint32_t(count * p / parts), last = uint32_t(count * (p + 1) / parts);
         if (parted) {
@@ -283,32 +358,61 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
         setUpPart(0);
     }
 
-    // The tiles any part has primitives in, in row order.
-    std::span<const uint32_t> tiles = m_parts[0].bins.activeTiles();
-    if (parts > 1) {
-        m_tileMarks.assign(m_parts[0].bins.tileCount(), 0);
-        for (unsigned p = 0; p < parts; ++p)
-            for (uint32_t tile : m_parts[p].bins.activeTiles()) m_tileMarks[tile] = 1;
-        m_tiles.clear();
-        for (uint32_t tile = 0; tile < m_tileMarks.size(); ++tile)
-            if (m_tileMarks[tile]) m_tiles.push_back(tile);
-        tiles = m_tiles;
+    bool empty = true;
+    size_t bytes = 0;
+    for (unsigned p = 0; p < parts; ++p) {
+        empty = empty && mine[p]->bins.activeTiles().empty();
+        bytes += setupBytes(mine[p]->setup);
     }
-    if (tiles.empty()) return outcome;
+    if (empty) return outcome;  // nothing to render: the draw does not join
 
     // Kernels chosen once per draw (or kept from the draw before), shared read-only.
-    const PixelShading& shading = *pixel.shading;
-    const output::OutputStage& output = outputStageFor(draw);
-    const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
-    TileWork work{m_parts.data(), parts, tiles, interpolation, draw, m_primitives.layout, {&shading, &output}, fused};
-    const bool small = parts == 1 && (tiles.size() == 1 || boundsArea(m_parts[0].setup, kInlinePixels) <= kInlinePixels);
+    m_batch.push_back(BatchDraw{&draw, m_partsUsed, parts, m_primitives.layout, {&*pixel.shading, &output}, fused});
+    for (unsigned p = 0; p < parts; ++p) m_partDraw.push_back(uint32_t(m_batch.size() - 1));
+    m_partsUsed += parts;
+    m_batchBytes += bytes;
+    m_batchParted = m_batchParted || parted;
+    if (!m_batchParted && m_batchArea <= kInlinePixels)
+        m_batchArea += boundsArea(mine[0]->setup, kInlinePixels - m_batchArea);
+    if (selfSampling || m_batchBytes > kBatchBytes) flush();
+    return outcome;
+}
+
+void Renderer::flush() {
+    if (!m_batch.empty()) renderBatch();
+    m_batch.clear();
+    m_partDraw.clear();
+    m_partsUsed = 0;
+    m_batchBytes = 0;
+    m_batchArea = 0;
+    m_batchParted = false;
+    ++m_batchSerial;
+}
+
+void Renderer::renderBatch() {
+    // The batch's tiles in row order, each with the parts that have
+    // primitives in it in submission order (one part: its own list).
+    std::span<const uint32_t> tiles = m_parts[0]->bins.activeTiles();
+    if (m_partsUsed > 1) {
+        m_tileParts.resize(m_parts[0]->bins.tileCount());
+        for (uint32_t p = 0; p < m_partsUsed; ++p)
+            for (uint32_t tile : m_parts[p]->bins.activeTiles()) m_tileParts[tile].push_back(p);
+        m_tiles.clear();
+        for (uint32_t tile = 0; tile < m_tileParts.size(); ++tile)
+            if (!m_tileParts[tile].empty()) m_tiles.push_back(tile);
+        tiles = m_tiles;
+    }
+
+    TileWork work{m_parts.data(), m_partDraw.data(), m_batch.data(), m_partsUsed, m_tileParts.data(), tiles,
+                  m_interpolation.value, m_rasterizers.data()};
+    const bool small = !m_batchParted && (tiles.size() == 1 || m_batchArea <= kInlinePixels);
     if (m_pool && !small) {
         const unsigned owners = m_pool->participants();
         for (unsigned o = 0; o < owners; ++o) {
             m_ownTiles[o].clear();
             m_cursors[o].next.store(0, std::memory_order_relaxed);
         }
-        const raster::Bins& bins = m_parts[0].bins;
+        const raster::Bins& bins = m_parts[0]->bins;
         for (uint32_t tile : tiles)
             m_ownTiles[tileRowOwner(uint32_t(bins.tileRect(tile).top) >> raster::kTileShift, owners)].push_back(tile);
         work.own = m_ownTiles.data();
@@ -318,10 +422,18 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
     } else {
         work.renderInline();
     }
+    if (m_partsUsed > 1)
+        for (uint32_t tile : tiles) m_tileParts[tile].clear();
 
-    target.color.memory->markChanged();
-    if (target.depthStencil) target.depthStencil.memory->markChanged();
-    return outcome;
+    for (const BatchDraw& d : m_batch) {
+        d.draw->output.color.memory->markChanged();
+        if (d.draw->output.depthStencil) d.draw->output.depthStencil.memory->markChanged();
+    }
+    // Parts past a parted draw's that keep much memory are let go (a frame
+    // of big draws followed by small ones would keep it all).
+    size_t kept = 0;
+    for (size_t p = kMaxParts; p < m_parts.size(); ++p) kept += m_parts[p]->setup.capacityBytes() + m_parts[p]->bins.capacityBytes();
+    if (kept > kKeptBytes) m_parts.resize(std::min<size_t>(m_parts.size(), kMaxParts));
 }
 
 }  // namespace d3d8cpu::pipeline

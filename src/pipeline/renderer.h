@@ -1,6 +1,6 @@
-// The software GPU's entry point: renders one frozen draw call, stage after
-// stage, into the render target and depth-stencil buffer it holds, its tiles
-// spread over the renderer's worker threads.
+// The software GPU's entry point: renders frozen draw calls, stage after
+// stage, into the render target and depth-stencil buffer they hold, a run of
+// draws at a time (a batch), its tiles spread over the renderer's threads.
 #pragma once
 
 #include <array>
@@ -15,6 +15,7 @@
 #include "pipeline/kernels/fused_fill.h"
 #include "pipeline/output/output_stage.h"
 #include "pipeline/pixel/pixel_shading.h"
+#include "pipeline/pixel_stages.h"
 #include "pipeline/raster/bins.h"
 #include "pipeline/raster/interpolation_layout.h"
 #include "pipeline/raster/primitive_setup.h"
@@ -42,10 +43,27 @@ struct RendererOptions {
 class Renderer {
 public:
     explicit Renderer(const RendererOptions& options = {});
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
 
     unsigned threads() const { return m_pool ? m_pool->participants() : 1; }
 
+    // One draw, rendered before it returns: prepare(draw), then flush().
     DrawOutcome draw(const DrawCall& draw);
+
+    // A batch: prepare() runs a draw's front end (geometry, set-up, binning)
+    // into the batch's own buffers; flush() renders each tile of the batch
+    // once, through every prepared draw in submission order, so a draw's
+    // tiles do not wait for each other's ends, and a tile's lines stay in
+    // its owner's cache through the batch. prepare() flushes first when the
+    // draw cannot join the batch (another target, a per-draw object the
+    // batch uses would be evicted, the batch's bounds); every prepared
+    // DrawCall must stay alive and unchanged until the next flush().
+    DrawOutcome prepare(const DrawCall& draw);
+    void flush();
+    // Prepared draws not yet flushed.
+    size_t batched() const { return m_batch.size(); }
 
     // Calls rows(context, first, end) over bands that partition target rows
     // [0, count), on the pool when there is one and the work is big enough
@@ -66,6 +84,31 @@ private:
         raster::Bins bins;
     };
     struct TileWork;
+    class LazyRasterizer;
+    // Bounds of a batch: parts (a small draw takes one, a parted draw
+    // kMaxParts), and the bytes of set-up and bins its parts hold (binning
+    // memory stays bounded whatever the frame holds).
+    static constexpr unsigned kBatchParts = 128;
+    static constexpr size_t kBatchBytes = size_t(16) << 20;
+    // Parts beyond the first kMaxParts are let go after a batch once they
+    // keep more than this together (a frame of big draws, then small ones).
+    static constexpr size_t kKeptBytes = size_t(48) << 20;
+    // A prepared draw: what its tiles read.
+    struct BatchDraw {
+        const DrawCall* draw;
+        unsigned firstPart, parts;
+        VertexLayout layout;  // the draw's processed layout (batch defaults)
+        PixelStages stages;
+        const kernels::FusedFill* fused;  // null: every primitive through the batch path
+    };
+    // Called by a per-draw cache before it replaces an entry: an entry the
+    // batch's draws use (`batch` is the batch that last used it) is kept
+    // until the batch is rendered.
+    void keepForBatch(uint64_t batch) {
+        if (batch == m_batchSerial && !m_batch.empty()) flush();
+    }
+    bool joins(const DrawCall& draw, unsigned parts) const;
+    void renderBatch();
     // The participant owning a tile row: its tiles in every draw and its
     // rows in every clear, so that the target's colour and depth lines stay
     // in one core's cache from draw to draw and frame to frame (a line moved
@@ -87,11 +130,12 @@ private:
     // alive as long as it is kept.
     struct PixelEntry {
         uint64_t version = 0;
+        uint64_t batch = 0;
         PixelState state;
         std::optional<PixelShading> shading;
         bool wrap = false;  // a stage has D3DRS_WRAPn coordinate wrapping
     };
-    const PixelEntry& pixelFor(const DrawCall& draw);
+    PixelEntry& pixelFor(const DrawCall& draw);
     const output::OutputStage& outputStageFor(const DrawCall& draw);
     const kernels::FusedFill* fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation);
 
@@ -100,11 +144,22 @@ private:
     // Per-draw working memory, kept from draw to draw.
     GeometryScratch m_geometry;
     ScreenPrimitives m_primitives;
-    std::vector<Part> m_parts;           // kMaxParts with a pool, else 1
-    std::vector<uint8_t> m_tileMarks;    // parted draws: which tiles have primitives
-    std::vector<uint32_t> m_tiles;       // parted draws: those tiles in row order
-    std::vector<std::vector<uint32_t>> m_ownTiles;  // with a pool: each participant's tiles of the draw, row order
+    // The batch: its draws, their parts (m_parts[0, m_partsUsed), in
+    // submission order; addresses kept, the rasterisers point into them),
+    // and which draw each part is of.
+    std::vector<BatchDraw> m_batch;
+    std::vector<std::unique_ptr<Part>> m_parts;
+    std::vector<uint32_t> m_partDraw;
+    unsigned m_partsUsed = 0;
+    size_t m_batchBytes = 0;
+    int64_t m_batchArea = 0;     // the bounds' pixels, counted up to past kInlinePixels
+    bool m_batchParted = false;  // a parted draw is in the batch
+    uint64_t m_batchSerial = 1;  // counts batches (the caches' `batch` fields)
+    std::vector<std::vector<uint32_t>> m_tileParts;  // per tile: the batch's parts with primitives in it
+    std::vector<uint32_t> m_tiles;       // the batch's tiles in row order (several parts)
+    std::vector<std::vector<uint32_t>> m_ownTiles;  // with a pool: each participant's tiles of the batch, row order
     std::unique_ptr<core::OwnerCursor[]> m_cursors;  // with a pool: one per participant, reset per job
+    std::vector<std::unique_ptr<LazyRasterizer[]>> m_rasterizers;  // per participant, kBatchParts
     struct {
         bool valid = false;
         VertexLayout layout;
@@ -112,6 +167,7 @@ private:
         bool pointSprite = false;
         raster::DrawInterpolation value;
         uint64_t generation = 0;  // counts the rebuilds (the fused fill's key)
+        uint64_t batch = 0;
     } m_interpolation;
     // A few entries: applications switch between a few textures, each set
     // a pixel version of its own (api/frozen_state.h).
@@ -120,12 +176,14 @@ private:
     unsigned m_pixelLast = 0, m_pixelNext = 0;  // the last draw's entry; the next one replaced
     struct {
         uint64_t version = 0;
+        uint64_t batch = 0;
         OutputState state;
         std::optional<output::OutputStage> stage;
     } m_output;
     struct FusedEntry {
         bool valid = false;
         uint64_t pixel = 0, output = 0, interpolation = 0;
+        uint64_t batch = 0;
         std::optional<kernels::FusedFill> fill;
     };
     std::array<FusedEntry, kPixelEntries> m_fused;

@@ -29,6 +29,12 @@ public:
     }
     // The tiles with at least one primitive, in row order.
     std::span<const uint32_t> activeTiles() const { return m_active; }
+    // The memory the bins keep between builds.
+    size_t capacityBytes() const {
+        return (m_counts.capacity() + m_starts.capacity() + m_active.capacity() + m_indices.capacity() +
+                m_tileOf.capacity()) *
+               sizeof(uint32_t);
+    }
 
 private:
     template <class Visit>

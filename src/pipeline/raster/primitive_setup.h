@@ -86,6 +86,7 @@ constexpr uint32_t kFirstAttributePlane = 2;
 class PlaneBuffer {
 public:
     size_t size() const { return m_size; }
+    size_t capacity() const { return m_capacity; }
     bool empty() const { return m_size == 0; }
     const Plane* data() const { return m_data.get(); }
     const Plane& operator[](size_t i) const { return m_data[i]; }
@@ -119,6 +120,9 @@ struct SetupBuffer {
     void clear() {
         primitives.clear();
         planes.clear();
+    }
+    size_t capacityBytes() const {
+        return primitives.capacity() * sizeof(PrimitiveSetup) + planes.capacity() * sizeof(Plane);
     }
 };
 

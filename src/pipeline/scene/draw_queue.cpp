@@ -199,11 +199,22 @@ void DrawQueue::wakeRenderThread() {
     m_work.notify_one();
 }
 
+// Draws are prepared (their front ends run) as they come and rendered as a
+// batch (Renderer::prepare, flush) once none is waiting or the batch has
+// kBatchDraws: a batch never waits for a draw to come, and its slots are
+// given back together.
 void DrawQueue::renderLoop() {
+    uint64_t batched = 0;  // draws prepared after m_render.rendered, not yet rendered
     for (;;) {
         const uint64_t index = m_render.rendered.load(std::memory_order_relaxed);  // only this thread writes it
-        if (m_render.submittedSeen == index) m_render.submittedSeen = m_api.submitted.load();
-        if (m_render.submittedSeen == index) {
+        const uint64_t next = index + batched;
+        if (m_render.submittedSeen == next) m_render.submittedSeen = m_api.submitted.load();
+        if (m_render.submittedSeen == next && batched > 0) {
+            renderBatch(index, batched);
+            batched = 0;
+            continue;
+        }
+        if (m_render.submittedSeen == next) {
             // Sequentially consistent flag and counters: either the API thread
             // sees the render thread asleep and wakes it, or the predicate sees
             // what it queued.
@@ -223,18 +234,30 @@ void DrawQueue::renderLoop() {
             if (m_stop && m_api.submitted.load() == index) return;  // everything is rendered
             continue;
         }
-        DrawCall& draw = m_slots[index % kCapacity];
-        const size_t bytes = draw.input.copiedBytes;
-        const Held held = m_held[index % kCapacity];
-        m_clip.add(m_renderer.draw(draw));
+        m_clip.add(m_renderer.prepare(m_slots[next % kCapacity]));
+        if (++batched == kBatchDraws) {
+            renderBatch(index, batched);
+            batched = 0;
+        }
+    }
+}
+
+// Renders the prepared draws [first, first + count) and gives their slots back.
+void DrawQueue::renderBatch(uint64_t first, uint64_t count) {
+    m_renderer.flush();
+    size_t bytes = 0;
+    for (uint64_t i = first; i < first + count; ++i) {
+        DrawCall& draw = m_slots[i % kCapacity];
+        bytes += draw.input.copiedBytes;
+        const Held held = m_held[i % kCapacity];
         if (held.input) releaseInput(draw);
         if (held.palettes) releasePalettes(draw);
-        m_render.bytes.store(m_render.bytes.load(std::memory_order_relaxed) + bytes, std::memory_order_relaxed);
-        m_render.rendered.store(index + 1);
-        if (m_flags.apiWaiting.load() && roomFor(m_flags.waitPending.load(), m_flags.waitBytes.load())) {
-            std::lock_guard lock(m_mutex);  // the API thread is in wait() or sees the room itself
-            m_space.notify_one();
-        }
+    }
+    m_render.bytes.store(m_render.bytes.load(std::memory_order_relaxed) + bytes, std::memory_order_relaxed);
+    m_render.rendered.store(first + count);
+    if (m_flags.apiWaiting.load() && roomFor(m_flags.waitPending.load(), m_flags.waitBytes.load())) {
+        std::lock_guard lock(m_mutex);  // the API thread is in wait() or sees the room itself
+        m_space.notify_one();
     }
 }
 

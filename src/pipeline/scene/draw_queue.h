@@ -43,6 +43,9 @@ public:
     // and a full queue lets the API thread go on once it is half empty.
     static constexpr uint64_t kWakeBatch = 32;
     static constexpr uint32_t kBigDrawPrimitives = 64;
+    // The render thread renders at most this many draws as one batch
+    // (Renderer::prepare, flush), fewer when no more are waiting.
+    static constexpr uint64_t kBatchDraws = 64;
 
     explicit DrawQueue(const RendererOptions& options);
     ~DrawQueue();  // renders what is queued, then stops the render thread
@@ -78,6 +81,7 @@ public:
 
 private:
     void renderLoop();
+    void renderBatch(uint64_t first, uint64_t count);
     void release(DrawCall& draw);
     static void releaseInput(DrawCall& draw);  // the streams' and indices' buffers
     static void releasePalettes(DrawCall& draw);
