@@ -406,7 +406,13 @@ void Renderer::renderBatch() {
     TileWork work{m_parts.data(), m_partDraw.data(), m_batch.data(), m_partsUsed, m_tileParts.data(), tiles,
                   m_interpolation.value, m_rasterizers.data()};
     const bool small = !m_batchParted && (tiles.size() == 1 || m_batchArea <= kInlinePixels);
-    if (m_pool && !small) {
+    // A batch of small draws (no parted draw) stays inline for a while after
+    // one whose end waited long for the worker: the worker shared the
+    // render thread's CPU or was descheduled, and the wait (and its spinning)
+    // cost more than its tiles saved.
+    const bool backOff = !m_batchParted && m_inlineBatches > 0;
+    if (backOff) --m_inlineBatches;
+    if (m_pool && !small && !backOff) {
         const unsigned owners = m_pool->participants();
         for (unsigned o = 0; o < owners; ++o) {
             m_ownTiles[o].clear();
@@ -419,6 +425,7 @@ void Renderer::renderBatch() {
         work.cursors = m_cursors.get();
         work.owners = owners;
         m_pool->run(work);
+        if (!m_batchParted && m_pool->lastWait() > kSlowWorker) m_inlineBatches = kBackOffBatches;
     } else {
         work.renderInline();
     }

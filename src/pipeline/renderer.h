@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -93,6 +94,10 @@ private:
     // Parts beyond the first kMaxParts are let go after a batch once they
     // keep more than this together (a frame of big draws, then small ones).
     static constexpr size_t kKeptBytes = size_t(48) << 20;
+    // A tile job of small draws whose end waited longer than this for the
+    // worker makes the next kBackOffBatches such batches render inline.
+    static constexpr std::chrono::microseconds kSlowWorker{50};
+    static constexpr unsigned kBackOffBatches = 16;
     // A prepared draw: what its tiles read.
     struct BatchDraw {
         const DrawCall* draw;
@@ -155,6 +160,7 @@ private:
     int64_t m_batchArea = 0;     // the bounds' pixels, counted up to past kInlinePixels
     bool m_batchParted = false;  // a parted draw is in the batch
     uint64_t m_batchSerial = 1;  // counts batches (the caches' `batch` fields)
+    unsigned m_inlineBatches = 0;  // batches of small draws still to render inline (kSlowWorker)
     std::vector<std::vector<uint32_t>> m_tileParts;  // per tile: the batch's parts with primitives in it
     std::vector<uint32_t> m_tiles;       // the batch's tiles in row order (several parts)
     std::vector<std::vector<uint32_t>> m_ownTiles;  // with a pool: each participant's tiles of the batch, row order
