@@ -1,9 +1,9 @@
-// One draw, as in the pipeline diagram: geometry, set-up, binning, then each
-// tile's primitives in submission order through rasterisation, pixel shading
-// and the output stage, the tiles shared out among the worker threads. Big
-// draws are also assembled, set up and binned in parts, one per thread: a
-// tile then renders part 0's primitives in it, then part 1's, ..., which is
-// submission order again.
+// A draw as in the pipeline diagram: geometry, set-up and binning into parts
+// of the batch (prepare), then each tile of the batch once, its parts' primitives in
+// submission order, through rasterisation, pixel shading and the output
+// stage, the tiles shared out among the worker threads (flush). Big draws are
+// assembled, set up and binned in parts, one per thread, which a tile renders
+// in order: submission order again.
 #include "pipeline/renderer.h"
 
 #include <algorithm>
