@@ -372,8 +372,12 @@ DrawOutcome Renderer::prepare(const DrawCall& draw) {
     m_partsUsed += parts;
     m_batchBytes += bytes;
     m_batchParted = m_batchParted || parted;
-    if (!m_batchParted && m_batchArea <= kInlinePixels)
-        m_batchArea += boundsArea(mine[0]->setup, kInlinePixels - m_batchArea);
+    // The draw alone would have gone to the pool (more than one tile, bounds
+    // over two tiles' worth of pixels): runs of small draws stay inline, as
+    // they were draw by draw (with the worker far from the render thread,
+    // batches of them on the pool made small_draws 19 % slower).
+    m_batchWide = m_batchWide || parted ||
+                  (mine[0]->bins.activeTiles().size() > 1 && boundsArea(mine[0]->setup, kInlinePixels) > kInlinePixels);
     if (selfSampling || m_batchBytes > kBatchBytes) flush();
     return outcome;
 }
@@ -384,7 +388,7 @@ void Renderer::flush() {
     m_partDraw.clear();
     m_partsUsed = 0;
     m_batchBytes = 0;
-    m_batchArea = 0;
+    m_batchWide = false;
     m_batchParted = false;
     ++m_batchSerial;
 }
@@ -405,7 +409,7 @@ void Renderer::renderBatch() {
 
     TileWork work{m_parts.data(), m_partDraw.data(), m_batch.data(), m_partsUsed, m_tileParts.data(), tiles,
                   m_interpolation.value, m_rasterizers.data()};
-    const bool small = !m_batchParted && (tiles.size() == 1 || m_batchArea <= kInlinePixels);
+    const bool small = !m_batchWide;
     // A batch of small draws (no parted draw) stays inline for a while after
     // one whose end waited long for the worker: the worker shared the
     // render thread's CPU or was descheduled, and the wait (and its spinning)

@@ -157,7 +157,7 @@ private:
     std::vector<uint32_t> m_partDraw;
     unsigned m_partsUsed = 0;
     size_t m_batchBytes = 0;
-    int64_t m_batchArea = 0;     // the bounds' pixels, counted up to past kInlinePixels
+    bool m_batchWide = false;    // a draw the pool would render alone (renderBatch)
     bool m_batchParted = false;  // a parted draw is in the batch
     uint64_t m_batchSerial = 1;  // counts batches (the caches' `batch` fields)
     unsigned m_inlineBatches = 0;  // batches of small draws still to render inline (kSlowWorker)
