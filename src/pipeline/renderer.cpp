@@ -378,7 +378,10 @@ DrawOutcome Renderer::prepare(const DrawCall& draw) {
     // batches of them on the pool made small_draws 19 % slower).
     m_batchWide = m_batchWide || parted ||
                   (mine[0]->bins.activeTiles().size() > 1 && boundsArea(mine[0]->setup, kInlinePixels) > kInlinePixels);
-    if (selfSampling || m_batchBytes > kBatchBytes) flush();
+    // A batch of small draws alone renders at once, as draw by draw: batched
+    // inline they gained nothing and spread over 64 parts' buffers instead
+    // of one kept in the cache (small_draws 10.6 ms against 9.6).
+    if (selfSampling || m_batchBytes > kBatchBytes || !m_batchWide) flush();
     return outcome;
 }
 
