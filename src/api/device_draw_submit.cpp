@@ -82,7 +82,7 @@ void Device::commitMergedDraw() {
 // Texture levels rendered into tell their texture (caches, dirty state);
 // what a queued draw will write counts as changed from now on. A plain
 // surface has nothing to tell but its memory's version, which the renderer
-// changes when it renders (Renderer::renderTiles): changing it here too took
+// changes when it renders a batch (Renderer::renderBatch): changing it here too took
 // its cache line from the render thread's core every draw.
 void Device::targetsRenderedInto(const pipeline::PixelRect& r, bool depthStencil) {
     const TexelBox box{uint32_t(r.left), uint32_t(r.top), 0, uint32_t(r.right), uint32_t(r.bottom), 1};
