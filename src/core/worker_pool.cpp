@@ -86,16 +86,11 @@ void WorkerPool::run(void (*job)(void* context, unsigned participant), void* con
     // m_finished increments.
     const uint32_t joined = uint32_t(m_state.fetch_or(kClosed, std::memory_order_acq_rel) & kJoinedMask);
     auto finished = [this, joined] { return m_finished.load(std::memory_order_seq_cst) == joined; };
-    m_lastWait = std::chrono::nanoseconds(0);
-    if (joined == 0 || finished()) return;
-    const auto start = std::chrono::steady_clock::now();
-    if (!spinUntil(finished)) {
-        std::unique_lock lock(m_mutex);
-        m_callerWaiting.store(true, std::memory_order_seq_cst);
-        m_done.wait(lock, finished);
-        m_callerWaiting.store(false, std::memory_order_relaxed);
-    }
-    m_lastWait = std::chrono::steady_clock::now() - start;
+    if (joined == 0 || spinUntil(finished)) return;
+    std::unique_lock lock(m_mutex);
+    m_callerWaiting.store(true, std::memory_order_seq_cst);
+    m_done.wait(lock, finished);
+    m_callerWaiting.store(false, std::memory_order_relaxed);
 }
 
 void WorkerPool::workerLoop(unsigned participant) {

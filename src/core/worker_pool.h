@@ -5,7 +5,6 @@
 #pragma once
 
 #include <atomic>
-#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -39,12 +38,6 @@ public:
         run([](void* context, unsigned participant) { (*static_cast<Job*>(context))(participant); }, &job);
     }
 
-    // How long the last run() waited, once the caller's own call had
-    // returned, for the workers that joined it (zero when none did): long
-    // waits mean a worker was descheduled in the job (the CPUs are
-    // oversubscribed) or far slower than the caller.
-    std::chrono::nanoseconds lastWait() const { return m_lastWait; }
-
 private:
     void workerLoop(unsigned participant);
 
@@ -63,7 +56,6 @@ private:
     std::atomic<uint32_t> m_finished{0};  // joined workers whose call has returned
     std::atomic<bool> m_callerWaiting{false};
     std::atomic<bool> m_stop{false};
-    std::chrono::nanoseconds m_lastWait{0};  // the caller's only
     std::vector<std::thread> m_threads;
 };
 

@@ -371,7 +371,6 @@ DrawOutcome Renderer::prepare(const DrawCall& draw) {
     for (unsigned p = 0; p < parts; ++p) m_partDraw.push_back(uint32_t(m_batch.size() - 1));
     m_partsUsed += parts;
     m_batchBytes += bytes;
-    m_batchParted = m_batchParted || parted;
     // The draw alone would have gone to the pool (more than one tile, bounds
     // over two tiles' worth of pixels): runs of small draws stay inline, as
     // they were draw by draw (with the worker far from the render thread,
@@ -392,7 +391,6 @@ void Renderer::flush() {
     m_partsUsed = 0;
     m_batchBytes = 0;
     m_batchWide = false;
-    m_batchParted = false;
     ++m_batchSerial;
 }
 
@@ -412,14 +410,7 @@ void Renderer::renderBatch() {
 
     TileWork work{m_parts.data(), m_partDraw.data(), m_batch.data(), m_partsUsed, m_tileParts.data(), tiles,
                   m_interpolation.value, m_rasterizers.data()};
-    const bool small = !m_batchWide;
-    // A batch of small draws (no parted draw) stays inline for a while after
-    // one whose end waited long for the worker: the worker shared the
-    // render thread's CPU or was descheduled, and the wait (and its spinning)
-    // cost more than its tiles saved.
-    const bool backOff = !m_batchParted && m_inlineBatches > 0;
-    if (backOff) --m_inlineBatches;
-    if (m_pool && !small && !backOff) {
+    if (m_pool && m_batchWide) {
         const unsigned owners = m_pool->participants();
         for (unsigned o = 0; o < owners; ++o) {
             m_ownTiles[o].clear();
@@ -432,7 +423,6 @@ void Renderer::renderBatch() {
         work.cursors = m_cursors.get();
         work.owners = owners;
         m_pool->run(work);
-        if (!m_batchParted && m_pool->lastWait() > kSlowWorker) m_inlineBatches = kBackOffBatches;
     } else {
         work.renderInline();
     }

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <array>
-#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -94,10 +93,6 @@ private:
     // Parts beyond the first kMaxParts are let go after a batch once they
     // keep more than this together (a frame of big draws, then small ones).
     static constexpr size_t kKeptBytes = size_t(48) << 20;
-    // A tile job of small draws whose end waited longer than this for the
-    // worker makes the next kBackOffBatches such batches render inline.
-    static constexpr std::chrono::microseconds kSlowWorker{50};
-    static constexpr unsigned kBackOffBatches = 16;
     // A prepared draw: what its tiles read.
     struct BatchDraw {
         const DrawCall* draw;
@@ -158,9 +153,7 @@ private:
     unsigned m_partsUsed = 0;
     size_t m_batchBytes = 0;
     bool m_batchWide = false;    // a draw the pool would render alone (renderBatch)
-    bool m_batchParted = false;  // a parted draw is in the batch
     uint64_t m_batchSerial = 1;  // counts batches (the caches' `batch` fields)
-    unsigned m_inlineBatches = 0;  // batches of small draws still to render inline (kSlowWorker)
     std::vector<std::vector<uint32_t>> m_tileParts;  // per tile: the batch's parts with primitives in it
     std::vector<uint32_t> m_tiles;       // the batch's tiles in row order (several parts)
     std::vector<std::vector<uint32_t>> m_ownTiles;  // with a pool: each participant's tiles of the batch, row order

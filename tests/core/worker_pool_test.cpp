@@ -68,37 +68,6 @@ TEST(WorkerPool, WorkersJoinAJobThatLastsAndRunReturnsAfterThem) {
     }
 }
 
-TEST(WorkerPool, LastWaitIsTheCallersWaitForTheWorkersAfterItsOwnCall) {
-    // The caller returns as soon as the worker has joined; the worker then
-    // takes 3 ms, so run() waits about that long after the caller's call
-    // (less when the caller was descheduled meanwhile on a busy machine:
-    // some of the rounds must show it), never longer than run() took.
-    using std::chrono::steady_clock;
-    WorkerPool pool(2);
-    bool seen = false;
-    for (int round = 0; round < 20 && !seen; ++round) {
-        std::atomic<bool> joined{false};
-        auto slow = [&](unsigned participant) {
-            if (participant == 0) {
-                while (!joined.load()) std::this_thread::yield();
-            } else {
-                joined.store(true);
-                std::this_thread::sleep_for(std::chrono::milliseconds(3));
-            }
-        };
-        const auto start = steady_clock::now();
-        pool.run(slow);
-        EXPECT_LE(pool.lastWait(), steady_clock::now() - start);
-        seen = pool.lastWait() >= std::chrono::microseconds(2900);
-    }
-    EXPECT_TRUE(seen);
-    // A job no worker joined (one participant) waited for nobody.
-    WorkerPool alone(1);
-    auto quick = [](unsigned) {};
-    alone.run(quick);
-    EXPECT_EQ(alone.lastWait(), std::chrono::nanoseconds(0));
-}
-
 TEST(WorkerPool, AJobDoneBeforeTheWorkersWakeDoesNotWaitForThem) {
     // Workers asleep (long after the last job) are skipped when the caller
     // finishes first; the next job still finds them.
