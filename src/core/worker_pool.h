@@ -68,6 +68,10 @@ private:
 struct alignas(64) OwnerCursor {
     std::atomic<uint32_t> next{0};
 };
+// Every owner's cursor back to its first item, before a job hands them out.
+inline void resetOwnerCursors(OwnerCursor* cursors, unsigned owners) {
+    for (unsigned o = 0; o < owners; ++o) cursors[o].next.store(0, std::memory_order_relaxed);
+}
 template <class Take>
 void takeOwnedFirst(OwnerCursor* cursors, unsigned owners, unsigned participant, Take take) {
     for (unsigned k = 0; k < owners; ++k) {

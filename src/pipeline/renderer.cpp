@@ -240,7 +240,7 @@ void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_
     // of its tiles, tileRowOwner), the others' left taken when it is done.
     const unsigned owners = m_pool->participants();
     const uint32_t bands = (count + raster::kTileSize - 1) >> raster::kTileShift;
-    for (unsigned o = 0; o < owners; ++o) m_cursors[o].next.store(0, std::memory_order_relaxed);
+    core::resetOwnerCursors(m_cursors.get(), owners);
     auto band = [&](unsigned participant) {
         core::takeOwnedFirst(m_cursors.get(), owners, participant, [&](unsigned owner, uint32_t i) {
             const uint32_t b = owner + owners * i;
@@ -344,7 +344,7 @@ DrawOutcome Renderer::prepare(const DrawCall& draw) {
         // from above: 70 % against 30 %): the owner done first takes the
         // other's parts that are left.
         const unsigned owners = m_pool->participants();
-        for (unsigned o = 0; o < owners; ++o) m_cursors[o].next.store(0, std::memory_order_relaxed);
+        core::resetOwnerCursors(m_cursors.get(), owners);
         auto setUp = [&](unsigned participant) {
             core::takeOwnedFirst(m_cursors.get(), owners, participant, [&](unsigned owner, uint32_t i) {
                 const unsigned p = parts * owner / owners + i;
@@ -412,10 +412,8 @@ void Renderer::renderBatch() {
                   m_interpolation.value, m_rasterizers.data()};
     if (m_pool && m_batchWide) {
         const unsigned owners = m_pool->participants();
-        for (unsigned o = 0; o < owners; ++o) {
-            m_ownTiles[o].clear();
-            m_cursors[o].next.store(0, std::memory_order_relaxed);
-        }
+        for (unsigned o = 0; o < owners; ++o) m_ownTiles[o].clear();
+        core::resetOwnerCursors(m_cursors.get(), owners);
         const raster::Bins& bins = m_parts[0]->bins;
         for (uint32_t tile : tiles)
             m_ownTiles[tileRowOwner(uint32_t(bins.tileRect(tile).top) >> raster::kTileShift, owners)].push_back(tile);
