@@ -8,7 +8,6 @@
 #include "api/multisample.h"
 #include "api/device.h"
 #include "api/surface.h"
-#include "pipeline/scene/draw_queue.h"
 #include "format/convert_rect.h"
 #include "format/depth_stencil.h"
 
@@ -102,13 +101,9 @@ HRESULT Device::Clear(DWORD rect_count, const D3DRECT* rects, DWORD flags, D3DCO
         };
         using FillRows = decltype(fillRows);
         auto run = [](void* context, uint32_t first, uint32_t end) { (*static_cast<FillRows*>(context))(first, end); };
-        if (m_renderer) {
-            // Rows [0, y1) in the renderer's tile-row bands (each on the thread
-            // that renders its tiles); those above y0 are skipped.
-            m_renderer->forEachBand(r.y1, run, &fillRows);
-        } else {
-            fillRows(r.y0, r.y1);
-        }
+        // Rows [0, y1) in the renderer's tile-row bands (each on the thread
+        // that renders its tiles); those above y0 are skipped.
+        forEachRenderBand(r.y1, run, &fillRows);
     };
 
     // A NULL array clears the whole viewport whatever the count; a count of 0
