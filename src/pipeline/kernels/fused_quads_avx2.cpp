@@ -606,35 +606,27 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
     constexpr unsigned kPairs = 4;  // measured: 8 was slower (more state live)
     QuadPair pairs[kPairs];
     fixedPlans(*t.quads, pairs);
-    unsigned pairCount = 0;
-    auto drain = [&] {
-        queuePairs<kPerspective>(target, t, queue, pairs, pairCount);
-        pairCount = 0;
-    };
-    auto add = [&](__m256i x, __m256i y, int bits) {
-        pairs[pairCount].x = x;
-        pairs[pairCount].y = y;
-        pairs[pairCount].bits = bits;
-        if (++pairCount == kPairs) drain();
-    };
-    // Two quads waiting for their plans (the level of detail takes two at once).
-    __m256i waitingX = _mm256_setzero_si256(), waitingY = _mm256_setzero_si256();
-    int waitingBits = 0;
-    auto emit = [&](__m256i x, __m256i y, int bits) {
-        if (waitingBits == 0 && (bits & 0xF0) == 0) {
-            waitingX = x;
-            waitingY = y;
-            waitingBits = bits;
-            return;
+    // The quads with pixels, packed in walk order without a branch on which
+    // of a pair step's two quads have pixels (those branches were half of
+    // the walk's mispredictions): each quad's top-left pixel and its lane
+    // bits, paired two to a register when kPairs pairs are there and at the
+    // end. (The order of a piece's quads is not the order of any writes:
+    // each pixel is shaded alone, with its own quad's plans.)
+    constexpr unsigned kQuads = 2 * kPairs;
+    alignas(16) int32_t quadAt[kQuads + 2][2];
+    uint8_t quadBits[kQuads + 2];
+    unsigned quadCount = 0;
+    auto drain = [&](unsigned n) {
+        const __m256i quadX = _mm256_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1), quadY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
+        const __m256i pickX = _mm256_setr_epi32(0, 0, 0, 0, 2, 2, 2, 2), pickY = _mm256_setr_epi32(1, 1, 1, 1, 3, 3, 3, 3);
+        const unsigned count = (n + 1) / 2;
+        for (unsigned i = 0; i < count; ++i) {
+            const __m256i at = _mm256_castsi128_si256(_mm_load_si128(reinterpret_cast<const __m128i*>(quadAt[2 * i])));
+            pairs[i].x = _mm256_add_epi32(_mm256_permutevar8x32_epi32(at, pickX), quadX);
+            pairs[i].y = _mm256_add_epi32(_mm256_permutevar8x32_epi32(at, pickY), quadY);
+            pairs[i].bits = quadBits[2 * i] | quadBits[2 * i + 1] << 4;
         }
-        if (waitingBits != 0 && (bits & 0xF0) == 0) {
-            // Two quads with pixels in their lower halves: one register.
-            add(_mm256_permute2x128_si256(waitingX, x, 0x20), _mm256_permute2x128_si256(waitingY, y, 0x20),
-                waitingBits | bits << 4);
-            waitingBits = 0;
-            return;
-        }
-        add(x, y, bits);
+        queuePairs<kPerspective>(target, t, queue, pairs, count);
     };
     // Edge values stepped in registers: FusedFill::triangle checked that
     // every lane's value fits in 32 bits. Always three edges, the absent ones
@@ -642,9 +634,8 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
     // values stay in registers.
     __m256i rowEdge[3], rowStep[3], columnStep[3];
     for (uint32_t e = 0; e < 3; ++e) {
-        const bool present = e < t.edgeCount;
-        const int32_t dx = present ? t.edgeDx[e] : 0, dy = present ? t.edgeDy[e] : 0;
-        const int64_t v = present ? t.edgeC[e] + int64_t(dx) * y0 - int64_t(dy) * x0 : 0;
+        const int32_t dx = t.edgeDx[e], dy = t.edgeDy[e];
+        const int64_t v = t.edgeC[e] + int64_t(dx) * y0 - int64_t(dy) * x0;
         const __m256i offset =
             _mm256_sub_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(dx), laneY), _mm256_mullo_epi32(_mm256_set1_epi32(dy), laneX));
         rowEdge[e] = _mm256_add_epi32(_mm256_set1_epi32(int32_t(v)), offset);
@@ -716,17 +707,35 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
                     store2(depthAt, depthPitch, pass, written);
                 }
             }
-            const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
-            if ((bits & 0x0F) == 0) {
-                // Only the second quad: moved to the lower half.
-                emit(_mm256_permute2x128_si256(x, x, 0x11), _mm256_permute2x128_si256(y, y, 0x11), bits >> 4);
-            } else {
-                emit(x, y, bits);
+            const unsigned bits = unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)));
+            const unsigned first = bits & 0x0F, second = bits >> 4;
+            quadAt[quadCount][0] = qx;
+            quadAt[quadCount][1] = qy;
+            quadBits[quadCount] = uint8_t(first);
+            quadCount += first != 0;
+            quadAt[quadCount][0] = qx + 2;
+            quadAt[quadCount][1] = qy;
+            quadBits[quadCount] = uint8_t(second);
+            quadCount += second != 0;
+            if (quadCount >= kQuads) {
+                drain(kQuads);
+                // The one quad past them, if any, to the front.
+                quadCount -= kQuads;
+                quadAt[0][0] = quadAt[kQuads][0];
+                quadAt[0][1] = quadAt[kQuads][1];
+                quadBits[0] = quadBits[kQuads];
             }
         }
     }
-    if (waitingBits != 0) add(waitingX, waitingY, waitingBits);
-    drain();
+    if (quadCount != 0) {
+        if (quadCount & 1) {
+            // The last pair's second quad: no pixels, a position inside.
+            quadAt[quadCount][0] = quadAt[quadCount - 1][0];
+            quadAt[quadCount][1] = quadAt[quadCount - 1][1];
+            quadBits[quadCount] = 0;
+        }
+        drain(quadCount);
+    }
     if (carry == nullptr) {
         flush<kPerspective>(target, t, queue);
     } else if (queue.count != 0) {
