@@ -28,32 +28,34 @@ inline __m256 plane8(const FusedPlane& p, __m256 fx, __m256 fy) {
                          _mm256_mul_ps(_mm256_set1_ps(p.dady), fy));
 }
 
-// Lanes [r0 r0' r1 r1' | ...] <-> two rows of four pixels.
-inline __m256i fromRows(__m128i row0, __m128i row1) {
-    return _mm256_setr_m128i(_mm_unpacklo_epi64(row0, row1), _mm_unpackhi_epi64(row0, row1));
-}
-inline void toRows(__m256i v, __m128i& row0, __m128i& row1) {
-    const __m128i lo = _mm256_castsi256_si128(v), hi = _mm256_extracti128_si256(v, 1);
-    row0 = _mm_unpacklo_epi64(lo, hi);
-    row1 = _mm_unpackhi_epi64(lo, hi);
-}
-
-// Masked loads and stores of the two rows at p (pitch bytes apart): lanes
-// outside the mask are neither read nor written (other tiles, beyond the
-// target).
+// Masked loads and stores of two rows of four pixels at p (pitch bytes
+// apart), lanes 0-3 the first row, 4-7 the second: lanes outside the mask
+// are neither read nor written (other tiles, beyond the target).
 inline __m256i load2(const uint8_t* p, uint32_t pitch, __m256i mask) {
-    __m128i m0, m1;
-    toRows(mask, m0, m1);
-    return fromRows(_mm_maskload_epi32(reinterpret_cast<const int*>(p), m0),
-                    _mm_maskload_epi32(reinterpret_cast<const int*>(p + pitch), m1));
+    return _mm256_setr_m128i(
+        _mm_maskload_epi32(reinterpret_cast<const int*>(p), _mm256_castsi256_si128(mask)),
+        _mm_maskload_epi32(reinterpret_cast<const int*>(p + pitch), _mm256_extracti128_si256(mask, 1)));
 }
 inline void store2(uint8_t* p, uint32_t pitch, __m256i mask, __m256i v) {
-    __m128i m0, m1, r0, r1;
-    toRows(mask, m0, m1);
-    toRows(v, r0, r1);
-    _mm_maskstore_epi32(reinterpret_cast<int*>(p), m0, r0);
-    _mm_maskstore_epi32(reinterpret_cast<int*>(p + pitch), m1, r1);
+    _mm_maskstore_epi32(reinterpret_cast<int*>(p), _mm256_castsi256_si128(mask), _mm256_castsi256_si128(v));
+    _mm_maskstore_epi32(reinterpret_cast<int*>(p + pitch), _mm256_extracti128_si256(mask, 1),
+                        _mm256_extracti128_si256(v, 1));
 }
+
+// A pair step's lane bits in rows (bit i: row 0, column i; bit 4 + i: row
+// 1) to its two quads' bits TL, TR, BL, BR (columns 0-1 in bits 0-3,
+// columns 2-3 in bits 4-7).
+constexpr uint8_t rowsToQuads(unsigned rows) {
+    auto bit = [&](unsigned i, unsigned to) { return unsigned((rows >> i) & 1u) << to; };
+    return uint8_t(bit(0, 0) | bit(1, 1) | bit(4, 2) | bit(5, 3) | bit(2, 4) | bit(3, 5) | bit(6, 6) | bit(7, 7));
+}
+struct RowsToQuadsTable {
+    uint8_t quads[256];
+    constexpr RowsToQuadsTable() : quads{} {
+        for (unsigned m = 0; m < 256; ++m) quads[m] = rowsToQuads(m);
+    }
+};
+constexpr RowsToQuadsTable kRowsToQuads;
 
 // quantizeDepth (output_ops.h) for 24 bits: saturate, d * (2^24 - 1) + 0.5
 // in double, truncated.
@@ -566,16 +568,17 @@ void carryOn(const FusedTarget& target, const FusedTriangle& t, FusedQuadCarry& 
     carry.flush = &flushCarry<kPerspective>;
 }
 
-// Covers and depth-tests the triangle's quads two at a time (lanes TL, TR,
-// BL, BR of each), writing depth at once; the quads with pixels left go on
+// Covers and depth-tests the triangle's quads two at a time (as two rows of
+// four pixels: the depth rows load and store without shuffles), writing
+// depth at once; the quads with pixels left go on
 // in pairs, whatever their position, and their covered pixels are shaded
 // packed (see PixelQueue). The levels of detail of up to four pairs are
 // taken back to back: each is a long dependent chain, and independent
 // chains overlap.
 template <FusedDepth D, bool kPerspective>
 void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCarry* carry) {
-    const __m256i laneX = _mm256_setr_epi32(0, 1, 0, 1, 2, 3, 2, 3);
-    const __m256i laneY = _mm256_setr_epi32(0, 0, 1, 1, 0, 0, 1, 1);
+    const __m256i laneX = _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3);
+    const __m256i laneY = _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1);
     const int32_t x0 = t.left & ~1, y0 = t.top & ~1;
     const __m256i left = _mm256_set1_epi32(t.left - 1), right = _mm256_set1_epi32(t.right);
     // Set-up's coverage bits instead of the edges (FusedTriangle::coverage).
@@ -671,11 +674,10 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
                 _mm256_and_si256(rows, _mm256_and_si256(_mm256_cmpgt_epi32(x, left), _mm256_cmpgt_epi32(right, x)));
             __m256i pass;
             if (small) {
-                // Rows qy, qy + 1 and columns qx to qx + 3 of the bits, as
-                // lanes TL, TR, BL, BR of two quads (inside the rectangle).
+                // Rows qy, qy + 1 and columns qx to qx + 3 of the bits
+                // (inside the rectangle).
                 const int32_t at = 8 * (qy - y0) + (qx - x0);
-                const uint32_t upper = uint32_t(coverage >> at) & 0xFu, lower = uint32_t(coverage >> (at + 8)) & 0xFu;
-                const uint32_t lanes = (upper & 3u) | (lower & 3u) << 2 | (upper >> 2) << 4 | (lower >> 2) << 6;
+                const uint32_t lanes = (uint32_t(coverage >> at) & 0xFu) | (uint32_t(coverage >> (at + 8)) & 0xFu) << 4;
                 if (lanes == 0) continue;
                 pass = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int32_t(lanes)), laneBit), laneBit);
             } else {
@@ -707,7 +709,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
                     store2(depthAt, depthPitch, pass, written);
                 }
             }
-            const unsigned bits = unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)));
+            const unsigned bits = kRowsToQuads.quads[_mm256_movemask_ps(_mm256_castsi256_ps(pass))];
             const unsigned first = bits & 0x0F, second = bits >> 4;
             quadAt[quadCount][0] = qx;
             quadAt[quadCount][1] = qy;
@@ -728,12 +730,11 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
         }
     }
     if (quadCount != 0) {
-        if (quadCount & 1) {
-            // The last pair's second quad: no pixels, a position inside.
-            quadAt[quadCount][0] = quadAt[quadCount - 1][0];
-            quadAt[quadCount][1] = quadAt[quadCount - 1][1];
-            quadBits[quadCount] = 0;
-        }
+        // An odd count's last pair: its second quad without pixels, at a
+        // position inside (written past an even count too, unread there).
+        quadAt[quadCount][0] = quadAt[quadCount - 1][0];
+        quadAt[quadCount][1] = quadAt[quadCount - 1][1];
+        quadBits[quadCount] = 0;
         drain(quadCount);
     }
     if (carry == nullptr) {
