@@ -698,10 +698,12 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
                 const __m256 depth = _mm256_add_ps(_mm256_add_ps(depthA, _mm256_mul_ps(depthDx, fx)), depthRowTerm);
                 const __m256i z = quantizeDepth24(depth);
                 const __m256i s = _mm256_srli_epi32(stored, 8);
-                const __m256i zPass = D == FusedDepth::Less || D == FusedDepth::LessNoWrite
-                                          ? _mm256_cmpgt_epi32(s, z)
-                                          : _mm256_cmpgt_epi32(_mm256_add_epi32(s, _mm256_set1_epi32(1)), z);
-                pass = _mm256_and_si256(pass, zPass);
+                // LESS: z < s; LESSEQUAL: not z > s (both below 2^24).
+                if constexpr (D == FusedDepth::Less || D == FusedDepth::LessNoWrite) {
+                    pass = _mm256_and_si256(pass, _mm256_cmpgt_epi32(s, z));
+                } else {
+                    pass = _mm256_andnot_si256(_mm256_cmpgt_epi32(z, s), pass);
+                }
                 if (_mm256_testz_si256(pass, pass)) continue;
                 if constexpr (kDepthWrites<D>) {
                     const __m256i written =
