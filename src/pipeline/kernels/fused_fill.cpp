@@ -496,10 +496,13 @@ bool FusedFill::triangle(const raster::PrimitiveSetup& p, const raster::Plane* p
     t.edgeCount = 0;
     t.coverage = 0;
     // Entries past edgeCount read as inside everywhere (the quad kernels
-    // step three edges without a branch on the count).
-    for (unsigned k = 0; k < 3; ++k) {
-        t.edgeC[k] = 0;
-        t.edgeDx[k] = t.edgeDy[k] = 0;
+    // step three edges without a branch on the count; the row kernels read
+    // edgeCount).
+    if (!byRows) {
+        for (unsigned k = 0; k < 3; ++k) {
+            t.edgeC[k] = 0;
+            t.edgeDx[k] = t.edgeDy[k] = 0;
+        }
     }
     if (!byRows && p.smallCoverage != 0) {
         // Set-up's coverage bits (rectangles of such bounds never take the

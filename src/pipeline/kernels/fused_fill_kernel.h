@@ -45,7 +45,8 @@ struct FusedQuadShading;
 struct FusedTriangle {
     // The edges that cross the rectangle (edges inside everywhere are left
     // out): pixel (x, y) is inside when edgeC + edgeDx * y - edgeDy * x >= 0;
-    // the entries past edgeCount are 0 (inside everywhere).
+    // for the quad kernels, the entries past edgeCount are 0 (inside
+    // everywhere).
     int64_t edgeC[3];
     int32_t edgeDx[3], edgeDy[3];
     uint32_t edgeCount;
