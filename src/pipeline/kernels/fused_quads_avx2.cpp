@@ -444,11 +444,19 @@ void push(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, 
 }
 
 // Two quads (lanes TL, TR, BL, BR of each at x, y) and their pixels (4 bits
-// per quad), and the level-of-detail plans of both stages.
+// per quad).
 struct QuadPair {
     __m256i x, y;
     int bits;
-    Plan p0[2], p1[2];
+};
+
+// The level-of-detail plans (Plan's key and fraction) of up to four pairs
+// of quads, per stage: pair i's quads in entries 2i and 2i + 1, where
+// plans8 stores them (copying them into each pair cost a store and a load
+// per plan).
+struct PairPlans {
+    alignas(32) uint32_t keys[2][8];
+    alignas(32) float fractions[2][8];
 };
 
 // The plans of one stage for up to four pairs of quads: their lengths
@@ -457,9 +465,9 @@ struct QuadPair {
 // always_inline (and fixedPlans): g++ 12 otherwise calls them out of line
 // since the planes are read through FusedTriangle::slots.
 template <bool kPerspective>
-__attribute__((always_inline)) inline void planStage(const FusedTriangle& t, const FusedStageTexture& s, unsigned uSlot, QuadPair* pairs,
-                      unsigned count, unsigned stage) {
-    auto plansOf = [&](unsigned i) { return stage == 0 ? pairs[i].p0 : pairs[i].p1; };
+__attribute__((always_inline)) inline void planStage(const FusedTriangle& t, const FusedStageTexture& s,
+                                                     unsigned uSlot, const QuadPair* pairs, unsigned count,
+                                                     uint32_t (&keys)[8], float (&fractions)[8]) {
     __m256 packed = _mm256_set1_ps(1.0f);  // lanes of absent pairs: computed, not read
     for (unsigned i = 0; i < count; ++i) {
         const Interpolation<kPerspective> attribute(t, pairs[i].x, pairs[i].y);
@@ -471,65 +479,64 @@ __attribute__((always_inline)) inline void planStage(const FusedTriangle& t, con
             _mm256_srli_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), 1), _mm256_set1_epi32(int32_t(i))));
         packed = _mm256_blendv_ps(packed, moved, lanes);
     }
-    alignas(32) uint32_t keys[8];
-    alignas(32) float fractions[8];
     plans8(s, isotropicLod8(packed, s.lodBias), keys, fractions);
-    for (unsigned i = 0; i < count; ++i) {
-        Plan* p = plansOf(i);
-        p[0] = Plan{keys[2 * i], fractions[2 * i]};
-        p[1] = Plan{keys[2 * i + 1], fractions[2 * i + 1]};
-    }
 }
 
 // The plans of the stages that take a level of detail; the others' plans
 // were set once per triangle (fixedPlans).
 template <bool kPerspective>
-__attribute__((always_inline)) inline void planPairs(const FusedTriangle& t, QuadPair* pairs, unsigned count) {
+__attribute__((always_inline)) inline void planPairs(const FusedTriangle& t, const QuadPair* pairs, unsigned count,
+                                                     PairPlans& plans) {
     const FusedQuadShading& q = *t.quads;
-    if (q.stage[0].needsLod) planStage<kPerspective>(t, q.stage[0], kSlotU, pairs, count, 0);
-    if (q.secondStage && q.stage[1].needsLod) planStage<kPerspective>(t, q.stage[1], kSlotU1, pairs, count, 1);
+    if (q.stage[0].needsLod) {
+        planStage<kPerspective>(t, q.stage[0], kSlotU, pairs, count, plans.keys[0], plans.fractions[0]);
+    }
+    if (q.secondStage && q.stage[1].needsLod) {
+        planStage<kPerspective>(t, q.stage[1], kSlotU1, pairs, count, plans.keys[1], plans.fractions[1]);
+    }
 }
 
 // The plans that do not depend on the quad (a stage without a level of
-// detail), written into every pair once per triangle: written per group
-// of pairs, each plan's two fields were stored apart and read back as one,
-// a store-forwarding stall per pair. The others are written by planPairs
-// before they are read; stage 1's are not read without a stage 1.
-template <unsigned N>
-__attribute__((always_inline)) inline void fixedPlans(const FusedQuadShading& q, QuadPair (&pairs)[N]) {
-    auto fixed = [](const FusedStageTexture& s) { return makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear); };
-    if (!q.stage[0].needsLod) {
-        const Plan p0 = fixed(q.stage[0]);
-        for (QuadPair& pair : pairs) pair.p0[0] = pair.p0[1] = p0;
-    }
-    if (q.secondStage && !q.stage[1].needsLod) {
-        const Plan p1 = fixed(q.stage[1]);
-        for (QuadPair& pair : pairs) pair.p1[0] = pair.p1[1] = p1;
+// detail), written for every pair once per triangle (written per group of
+// pairs, they stalled on store forwarding). The others are written by
+// planPairs before they are read; stage 1's are not read without a stage 1.
+__attribute__((always_inline)) inline void fixedPlans(const FusedQuadShading& q, PairPlans& plans) {
+    for (unsigned stage = 0; stage < 2; ++stage) {
+        const FusedStageTexture& s = q.stage[stage];
+        if ((stage == 1 && !q.secondStage) || s.needsLod) continue;
+        const Plan p = makePlan(s.firstLevel, s.firstLevel, 0.0f, s.magLinear);
+        for (unsigned k = 0; k < 8; ++k) {
+            plans.keys[stage][k] = p.key;
+            plans.fractions[stage][k] = p.fraction;
+        }
     }
 }
 
 // The pair's pixels into the queue.
 template <bool kPerspective>
 __attribute__((always_inline)) inline void queuePair(const FusedTarget& target, const FusedTriangle& t,
-                                                     PixelQueue& queue, const QuadPair& pair) {
-    const Plan(&p0)[2] = pair.p0;
-    const Plan(&p1)[2] = pair.p1;
+                                                     PixelQueue& queue, const QuadPair& pair, const PairPlans& plans,
+                                                     unsigned i) {
+    // Pair i's plans, quad 0's and quad 1's.
+    const uint32_t* p0 = plans.keys[0] + 2 * i;
+    const uint32_t* p1 = plans.keys[1] + 2 * i;
+    const float* f0 = plans.fractions[0] + 2 * i;
+    const float* f1 = plans.fractions[1] + 2 * i;
     // Stage 1's plans exist only with a stage 1 (fixedPlans).
     const bool second = t.quads->secondStage;
-    const __m256 fraction0 = _mm256_setr_m128(_mm_set1_ps(p0[0].fraction), _mm_set1_ps(p0[1].fraction));
-    const __m256 fraction1 =
-        second ? _mm256_setr_m128(_mm_set1_ps(p1[0].fraction), _mm_set1_ps(p1[1].fraction)) : _mm256_setzero_ps();
-    const bool same = p0[0].key == p0[1].key && (!second || p1[0].key == p1[1].key);
+    const __m256 fraction0 = _mm256_setr_m128(_mm_set1_ps(f0[0]), _mm_set1_ps(f0[1]));
+    const __m256 fraction1 = second ? _mm256_setr_m128(_mm_set1_ps(f1[0]), _mm_set1_ps(f1[1])) : _mm256_setzero_ps();
+    const bool same = p0[0] == p0[1] && (!second || p1[0] == p1[1]);
     for (unsigned h = 0; h < 2; ++h) {
         // Both quads at once where they share their plans.
         const int part = same ? pair.bits : pair.bits & (0x0F << (4 * h));
         if (part == 0) continue;
         const unsigned from = same ? ((pair.bits & 0x0F) ? 0u : 1u) : h;
-        if (queue.count != 0 && (p0[from].key != queue.plan0 || (second && p1[from].key != queue.plan1))) {
+        if (queue.count != 0 && (p0[from] != queue.plan0 || (second && p1[from] != queue.plan1))) {
             flush<kPerspective>(target, t, queue);
         }
-        queue.plan0 = p0[from].key;
-        if (second) queue.plan1 = p1[from].key;
+        queue.plan0 = p0[from];
+        if (second) queue.plan1 = p1[from];
         push<kPerspective>(target, t, queue, pair.x, pair.y, fraction0, fraction1, part);
         if (same) break;
     }
@@ -540,10 +547,10 @@ __attribute__((always_inline)) inline void queuePair(const FusedTarget& target, 
 // the plans, cost about 25 instructions of entry and exit each; inlined
 // into the walk, queuePair cost more in registers).
 template <bool kPerspective>
-void queuePairs(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, QuadPair* pairs,
-                unsigned count) {
-    planPairs<kPerspective>(t, pairs, count);
-    for (unsigned i = 0; i < count; ++i) queuePair<kPerspective>(target, t, queue, pairs[i]);
+void queuePairs(const FusedTarget& target, const FusedTriangle& t, PixelQueue& queue, const QuadPair* pairs,
+                unsigned count, PairPlans& plans) {
+    planPairs<kPerspective>(t, pairs, count, plans);
+    for (unsigned i = 0; i < count; ++i) queuePair<kPerspective>(target, t, queue, pairs[i], plans, i);
 }
 
 template <bool kPerspective>
@@ -608,7 +615,8 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
     }
     constexpr unsigned kPairs = 4;  // measured: 8 was slower (more state live)
     QuadPair pairs[kPairs];
-    fixedPlans(*t.quads, pairs);
+    PairPlans plans;
+    fixedPlans(*t.quads, plans);
     // The quads with pixels, packed in walk order without a branch on which
     // of a pair step's two quads have pixels (those branches were half of
     // the walk's mispredictions): each quad's top-left pixel and its lane
@@ -629,7 +637,7 @@ void quadTriangle(const FusedTarget& target, const FusedTriangle& t, FusedQuadCa
             pairs[i].y = _mm256_add_epi32(_mm256_permutevar8x32_epi32(at, pickY), quadY);
             pairs[i].bits = quadBits[2 * i] | quadBits[2 * i + 1] << 4;
         }
-        queuePairs<kPerspective>(target, t, queue, pairs, count);
+        queuePairs<kPerspective>(target, t, queue, pairs, count, plans);
     };
     // Edge values stepped in registers: FusedFill::triangle checked that
     // every lane's value fits in 32 bits. Always three edges, the absent ones
