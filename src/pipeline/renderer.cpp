@@ -302,7 +302,10 @@ DrawOutcome Renderer::prepare(const DrawCall& draw) {
     // A draw sampling its own target reads other tiles' pixels: it renders
     // in a batch of its own, as every draw did before batches.
     const bool selfSampling = samplesTarget(draw);
-    if (selfSampling || !joins(draw, parts)) flush();
+    // Small pre-transformed draws join the owned batch (renderer_owned.cpp);
+    // their clip codes are none, as geometry would have reported.
+    if (!selfSampling && !parted && prepareOwned(draw)) return {};
+    if (selfSampling || !m_owned.empty() || !joins(draw, parts)) flush();
     DeferredAssembly deferred;
     processGeometry(draw, m_primitives, m_geometry, m_pool.get(), parted ? &deferred : nullptr);
     const DrawOutcome outcome{m_primitives.clipCodes, m_primitives.clipUnion, m_primitives.clipIntersection};
@@ -386,7 +389,9 @@ DrawOutcome Renderer::prepare(const DrawCall& draw) {
 
 void Renderer::flush() {
     if (!m_batch.empty()) renderBatch();
+    if (!m_owned.empty()) renderOwned();
     m_batch.clear();
+    m_owned.clear();
     m_partDraw.clear();
     m_partsUsed = 0;
     m_batchBytes = 0;

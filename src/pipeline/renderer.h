@@ -63,7 +63,13 @@ public:
     DrawOutcome prepare(const DrawCall& draw);
     void flush();
     // Prepared draws not yet flushed.
-    size_t batched() const { return m_batch.size(); }
+    size_t batched() const { return m_batch.size() + m_owned.size(); }
+    // Whether the batch holds small pre-transformed draws that every
+    // participant walks (renderer_owned.cpp), and whether their work is
+    // spread evenly enough over the tile rows' owners to render now: such a
+    // batch wants more draws than the 64 that suit the others.
+    bool owning() const { return !m_owned.empty(); }
+    bool ownedBalanced() const;
 
     // Calls rows(context, first, end) over bands that partition target rows
     // [0, count), on the pool when there is one and the work is big enough
@@ -105,10 +111,36 @@ private:
     // batch's draws use (`batch` is the batch that last used it) is kept
     // until the batch is rendered.
     void keepForBatch(uint64_t batch) {
-        if (batch == m_batchSerial && !m_batch.empty()) flush();
+        if (batch == m_batchSerial && (!m_batch.empty() || !m_owned.empty())) flush();
     }
     bool joins(const DrawCall& draw, unsigned parts) const;
     void renderBatch();
+
+    // Runs of small pre-transformed draws, sorted first (renderer_owned.cpp):
+    // the render thread only finds their per-draw objects; then every
+    // participant walks the run in submission order and runs the front end
+    // of the draws touching its tile rows into its own buffers, sets up only
+    // their primitives in those rows and renders its tiles. Nothing one core
+    // writes for these draws is read by the other.
+    struct OwnedDraw {
+        const DrawCall* draw;
+        PixelStages stages;
+        const kernels::FusedFill* fused;
+        const PixelState* wrap;      // D3DRS_WRAPn set: the pixel state, else null
+        int32_t rowFirst, rowLast;  // tile rows its vertices' bounds may touch (first > last: none)
+    };
+    // A participant's working memory for those draws, one draw at a time.
+    struct Owner {
+        GeometryScratch geometry;
+        ScreenPrimitives primitives;
+        raster::SetupBuffer setup;
+        raster::Bins bins;
+    };
+    // Joins the draw to the owned batch (true), or leaves it to prepare()'s
+    // path (false: not small, not pre-transformed, ...).
+    bool prepareOwned(const DrawCall& draw);
+    void renderOwned();
+    void renderOwnedRow(Owner& owner, int32_t row);
     // The participant owning a tile row: its tiles in every draw and its
     // rows in every clear, so that the target's colour and depth lines stay
     // in one core's cache from draw to draw and frame to frame (a line moved
@@ -159,6 +191,13 @@ private:
     std::vector<std::vector<uint32_t>> m_ownTiles;  // with a pool: each participant's tiles of the batch, row order
     std::unique_ptr<core::OwnerCursor[]> m_cursors;  // with a pool: one per participant, reset per job
     std::vector<std::unique_ptr<LazyRasterizer[]>> m_rasterizers;  // per participant, kBatchParts
+    // The owned batch: its draws in submission order, the tile rows they
+    // span, per owner the draw-rows it holds (ownedBalanced), and each
+    // participant's memory (a heap block each: no line shared).
+    std::vector<OwnedDraw> m_owned;
+    int32_t m_ownedRowFirst = 0, m_ownedRowLast = -1;
+    std::vector<uint32_t> m_ownerRows;
+    std::vector<std::unique_ptr<Owner>> m_owners;
     struct {
         bool valid = false;
         VertexLayout layout;

@@ -100,21 +100,52 @@ size_t primitiveCount(const ScreenPrimitives& primitives) {
     return primitives.triangles.size() / 3 + primitives.lines.size() / 2 + primitives.points.size();
 }
 
-void setupPrimitiveRange(const ScreenPrimitives& primitives, size_t first, size_t last, const RasterState& state,
-                         const DrawInterpolation& interpolation, SetupBuffer& out, const PixelState* coordinateWrap) {
+namespace {
+
+// The primitives [first, last) of the triangles-lines-points order, each
+// kept only if keep(its set-up) says so (its planes then go as well). A
+// primitive set up as several (a triangle's edges or corners in wireframe
+// or point fill) is kept whole: its tiles are filtered again when rendered.
+template <class Keep>
+void setupRange(const ScreenPrimitives& primitives, size_t first, size_t last, const RasterState& state,
+                const DrawInterpolation& interpolation, SetupBuffer& out, const PixelState* coordinateWrap, Keep keep) {
     const size_t triangles = primitives.triangles.size() / 3, lines = primitives.lines.size() / 2;
     out.primitives.reserve(out.primitives.size() + (last - first));
+    auto filter = [&](size_t before) {
+        if (out.primitives.size() != before + 1 || keep(out.primitives.back())) return;
+        out.planes.resize(out.primitives.back().planes);
+        out.primitives.pop_back();
+    };
     size_t i = first;
     for (; i < last && i < triangles; ++i) {
+        const size_t before = out.primitives.size();
         setupTriangle(primitives, &primitives.triangles[3 * i], state, interpolation.polygons, out, coordinateWrap);
+        filter(before);
     }
     for (; i < last && i < triangles + lines; ++i) {
+        const size_t before = out.primitives.size();
         setupLine(primitives, &primitives.lines[2 * (i - triangles)], state, interpolation.polygons, out,
                   coordinateWrap);
+        filter(before);
     }
     for (; i < last; ++i) {
+        const size_t before = out.primitives.size();
         setupPoint(primitives, primitives.points[i - triangles - lines], state, interpolation.points, out);
+        filter(before);
     }
+}
+
+}  // namespace
+
+void setupPrimitiveRange(const ScreenPrimitives& primitives, size_t first, size_t last, const RasterState& state,
+                         const DrawInterpolation& interpolation, SetupBuffer& out, const PixelState* coordinateWrap) {
+    setupRange(primitives, first, last, state, interpolation, out, coordinateWrap, [](const PrimitiveSetup&) { return true; });
+}
+
+void setupPrimitivesInRows(const ScreenPrimitives& primitives, int32_t top, int32_t bottom, const RasterState& state,
+                           const DrawInterpolation& interpolation, SetupBuffer& out, const PixelState* coordinateWrap) {
+    setupRange(primitives, 0, primitiveCount(primitives), state, interpolation, out, coordinateWrap,
+               [&](const PrimitiveSetup& p) { return p.bounds.top < bottom && p.bounds.bottom > top; });
 }
 
 void setupPrimitives(const ScreenPrimitives& primitives, const RasterState& state,

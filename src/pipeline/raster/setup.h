@@ -28,6 +28,12 @@ size_t primitiveCount(const ScreenPrimitives& primitives);
 void setupPrimitiveRange(const ScreenPrimitives& primitives, size_t first, size_t last, const RasterState& state,
                          const DrawInterpolation& interpolation, SetupBuffer& out,
                          const PixelState* coordinateWrap = nullptr);
+// Every primitive, keeping only those whose pixel bounds touch rows
+// [top, bottom): the same set-up of each, fewer of them (a thread setting up
+// what its own tiles will render).
+void setupPrimitivesInRows(const ScreenPrimitives& primitives, int32_t top, int32_t bottom, const RasterState& state,
+                           const DrawInterpolation& interpolation, SetupBuffer& out,
+                           const PixelState* coordinateWrap = nullptr);
 
 // The parts, for the tests and for the set-up functions of each kind.
 void setupTriangle(const ScreenPrimitives& primitives, const uint32_t* indices, const RasterState& state,

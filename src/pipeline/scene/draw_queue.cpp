@@ -235,7 +235,8 @@ void DrawQueue::renderLoop() {
             continue;
         }
         m_clip.add(m_renderer.prepare(m_slots[next % kCapacity]));
-        if (++batched == kBatchDraws) {
+        ++batched;
+        if (m_renderer.owning() ? batched >= kOwnedBatchDraws || m_renderer.ownedBalanced() : batched >= kBatchDraws) {
             renderBatch(index, batched);
             batched = 0;
         }

@@ -46,6 +46,10 @@ public:
     // The render thread renders at most this many draws as one batch
     // (Renderer::prepare, flush), fewer when no more are waiting.
     static constexpr uint64_t kBatchDraws = 64;
+    // ... or, for a batch of small draws every participant walks
+    // (Renderer::owning), once it is balanced over the tile rows' owners or
+    // holds this many: each walk should have work for about as long.
+    static constexpr uint64_t kOwnedBatchDraws = 256;
 
     explicit DrawQueue(const RendererOptions& options);
     ~DrawQueue();  // renders what is queued, then stops the render thread

@@ -1,0 +1,194 @@
+// Batches of small pre-transformed draws sorted first (renderer.h, "the owned
+// batch"): the render thread finds each draw's per-draw objects, then every
+// participant walks the batch for the tile rows it owns, with its own
+// geometry, set-up and bins, and renders those rows' tiles.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "pipeline/primitive/primitive_assembly.h"
+#include "pipeline/raster/setup.h"
+#include "pipeline/raster/tile_rasterizer.h"
+#include "pipeline/renderer.h"
+
+namespace d3d8cpu::pipeline {
+namespace {
+
+// Draws whose vertices' bounds cover at most this many pixels, with fewer
+// primitives than this, over at most two tile rows, join the owned batch.
+constexpr int64_t kOwnedPixels = 4 * int64_t(raster::kTileSize) * raster::kTileSize;
+constexpr uint32_t kOwnedPrimitives = 1024;
+// Pixels beyond the vertices' bounds that set-up's bounds may reach (sample
+// offsets, the fixed-point rounding): a draw is walked for a row it misses
+// rather than skipped for one it touches.
+constexpr float kRowMargin = 2.0f;
+// An owned batch renders once it holds this many draws and its owners'
+// draw-rows differ by at most an eighth of them (ownedBalanced); the queue
+// renders it at DrawQueue::kOwnedBatchDraws in any case.
+constexpr size_t kOwnedBalancedDraws = 128;
+
+bool isTriangleType(PrimitiveType type) {
+    return type == PrimitiveType::TriangleList || type == PrimitiveType::TriangleStrip ||
+           type == PrimitiveType::TriangleFan;
+}
+
+// The screen bounds of the positions of the vertices a pre-transformed draw
+// reads (as geometry.cpp finds them: the index sequence, or the vertex run,
+// within the position's stream). False when they cannot be found cheaply or
+// are not finite: the draw then takes the other path.
+struct RawBounds {
+    float left = INFINITY, top = INFINITY, right = -INFINITY, bottom = -INFINITY;
+};
+bool rawBounds(const DrawCall& draw, RawBounds& b) {
+    const GeometryInput& input = draw.input;
+    const VertexElement& el = input.layout[Semantic::Position];
+    if (!el.present || el.type == ElementType::Float1 || el.type > ElementType::Float4) return false;
+    const StreamInput& stream = input.streams[el.stream];
+    const uint64_t need = uint64_t(el.offset) + 2 * sizeof(float);
+    if (stream.data == nullptr || stream.size < need) return false;
+    const uint64_t readable = stream.stride == 0 ? UINT64_MAX : (stream.size - need) / stream.stride + 1;
+    const uint64_t needed = verticesForPrimitives(input.primitiveType, input.primitiveCount);
+    auto add = [&](uint64_t v) {
+        if (v >= readable) return;  // geometry drops the primitives of such a vertex
+        float xy[2];
+        std::memcpy(xy, stream.data + v * stream.stride + el.offset, sizeof xy);
+        b.left = std::min(b.left, xy[0]);
+        b.right = std::max(b.right, xy[0]);
+        b.top = std::min(b.top, xy[1]);
+        b.bottom = std::max(b.bottom, xy[1]);
+    };
+    if (input.indices.indexSize != 0) {
+        const IndexInput& ii = input.indices;
+        if (ii.data == nullptr || ii.count < needed) return false;
+        for (uint64_t i = 0; i < needed; ++i) {
+            uint32_t raw = 0;
+            if (ii.indexSize == 4) {
+                std::memcpy(&raw, ii.data + 4 * i, 4);
+            } else {
+                uint16_t r16;
+                std::memcpy(&r16, ii.data + 2 * i, 2);
+                raw = r16;
+            }
+            const int64_t v = input.baseVertexIndex + int64_t(raw);
+            if (v >= 0) add(uint64_t(v));
+        }
+    } else {
+        for (uint64_t i = 0; i < needed; ++i) add(uint64_t(input.firstVertex) + i);
+    }
+    // NaN fails both comparisons; an empty draw (no readable vertex) too.
+    constexpr float kFar = 1e7f;
+    return b.left >= -kFar && b.right <= kFar && b.top >= -kFar && b.bottom <= kFar;
+}
+
+}  // namespace
+
+bool Renderer::prepareOwned(const DrawCall& draw) {
+    if (!m_pool || !draw.input.layout.preTransformed || draw.input.primitiveCount >= kOwnedPrimitives ||
+        !isTriangleType(draw.input.primitiveType) || draw.primitive.fill != FillMode::Solid)
+        return false;
+    RawBounds b;
+    if (!rawBounds(draw, b) || double(b.right - b.left) * double(b.bottom - b.top) > double(kOwnedPixels)) return false;
+    const int32_t tileRows = int32_t((draw.output.color.height + raster::kTileSize - 1) >> raster::kTileShift);
+    int32_t rowFirst = std::max(int32_t(std::floor((b.top - kRowMargin) / float(raster::kTileSize))), 0);
+    int32_t rowLast = std::min(int32_t(std::floor((b.bottom + kRowMargin) / float(raster::kTileSize))), tileRows - 1);
+    if (rowLast - rowFirst > 1) return false;
+    if (rowFirst > rowLast) rowFirst = 0, rowLast = -1;  // off the target: nothing to walk
+
+    // Another path's draws, or another target, render first.
+    if (!m_batch.empty()) flush();
+    if (!m_owned.empty()) {
+        const OutputState& batch = m_owned.front().draw->output;
+        if (draw.output.color.memory != batch.color.memory || draw.output.color.offset != batch.color.offset ||
+            draw.output.depthStencil.memory != batch.depthStencil.memory ||
+            draw.output.depthStencil.offset != batch.depthStencil.offset)
+            flush();
+    }
+    // The per-draw objects (an entry replaced that the batch uses renders
+    // the batch first); the layout is the vertex stage's, kept from draw to
+    // draw by the render thread's own TnlSetupCache.
+    const VertexLayout& layout =
+        m_geometry.tnl.setup(draw.input, draw.vertex, draw.primitive, draw.versions.geometry).layout;
+    const raster::DrawInterpolation& interpolation = interpolationFor(layout, draw.raster);
+    PixelEntry& pixel = pixelFor(draw);
+    const output::OutputStage& output = outputStageFor(draw);
+    const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);
+    m_interpolation.batch = m_batchSerial;
+    pixel.batch = m_batchSerial;
+    m_output.batch = m_batchSerial;
+    m_fused[m_fusedLast].batch = m_batchSerial;
+
+    if (m_owned.empty()) {
+        m_ownedRowFirst = rowFirst;
+        m_ownedRowLast = rowLast;
+        m_ownerRows.assign(m_pool->participants(), 0);
+    } else if (rowFirst <= rowLast) {
+        m_ownedRowFirst = std::min(m_ownedRowFirst, rowFirst);
+        m_ownedRowLast = std::max(m_ownedRowLast, rowLast);
+    }
+    for (int32_t r = rowFirst; r <= rowLast; ++r) ++m_ownerRows[tileRowOwner(uint32_t(r), m_pool->participants())];
+    m_owned.push_back(OwnedDraw{&draw, {&*pixel.shading, &output}, fused, pixel.wrap ? &pixel.state : nullptr, rowFirst,
+                                rowLast});
+    return true;
+}
+
+bool Renderer::ownedBalanced() const {
+    if (m_owned.size() < kOwnedBalancedDraws) return false;
+    const auto [least, most] = std::minmax_element(m_ownerRows.begin(), m_ownerRows.end());
+    uint32_t total = 0;
+    for (uint32_t n : m_ownerRows) total += n;
+    return *most - *least <= total / 8;
+}
+
+// Participant o's items are the batch's tile rows it owns (tileRowOwner), in
+// order; one done first takes the other owners' rows that are left (a worker
+// waking late: the caller alone may walk them all). A row is one thread's,
+// its draws walked in submission order: each tile's primitives reach it in
+// that order, on one thread, set up by the same arithmetic as draw by draw.
+void Renderer::renderOwned() {
+    const unsigned owners = m_pool->participants();
+    while (m_owners.size() < owners) m_owners.push_back(std::make_unique<Owner>());
+    const int32_t first = m_ownedRowFirst, last = m_ownedRowLast;
+    if (first <= last) {
+        core::resetOwnerCursors(m_cursors.get(), owners);
+        auto walk = [&](unsigned participant) {
+            Owner& mine = *m_owners[participant];
+            core::takeOwnedFirst(m_cursors.get(), owners, participant, [&](unsigned owner, uint32_t i) {
+                const int32_t row = first + int32_t((owner + owners - unsigned(first) % owners) % owners) + int32_t(owners * i);
+                if (row > last) return false;
+                renderOwnedRow(mine, row);
+                return true;
+            });
+        };
+        m_pool->run(walk);
+    }
+    for (const OwnedDraw& d : m_owned) {
+        d.draw->output.color.memory->markChanged();
+        if (d.draw->output.depthStencil) d.draw->output.depthStencil.memory->markChanged();
+    }
+}
+
+// The batch's draws touching tile row `row`: the vertex stage (a small
+// draw's, cheap enough to run on each thread that needs it), assembly, set-up
+// of the primitives in the row, binning, and the row's tiles.
+void Renderer::renderOwnedRow(Owner& mine, int32_t row) {
+    const int32_t top = row << raster::kTileShift, bottom = top + raster::kTileSize;
+    const raster::DrawInterpolation& interpolation = m_interpolation.value;
+    for (OwnedDraw& d : m_owned) {
+        if (row < d.rowFirst || row > d.rowLast) continue;
+        const DrawCall& draw = *d.draw;
+        processGeometry(draw, mine.primitives, mine.geometry);
+        mine.setup.clear();
+        raster::setupPrimitivesInRows(mine.primitives, top, bottom, draw.raster, interpolation, mine.setup, d.wrap);
+        if (mine.setup.primitives.empty()) continue;
+        mine.bins.build(mine.setup, draw.output.color.width, draw.output.color.height, draw.raster.samples);
+        raster::TileRasterizer rasterizer(mine.setup, interpolation, draw.raster, pixelStagesSink(d.stages));
+        rasterizer.deferBatchDefaults(mine.primitives.layout, draw.raster.pointSprite);
+        if (d.fused) rasterizer.setFusedFill(d.fused);
+        for (uint32_t tile : mine.bins.activeTiles()) {
+            const PixelRect rect = mine.bins.tileRect(tile);
+            if (rect.top == top) rasterizer.renderTile(rect, mine.bins.primitives(tile));
+        }
+    }
+}
+
+}  // namespace d3d8cpu::pipeline

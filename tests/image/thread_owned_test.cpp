@@ -1,0 +1,110 @@
+// Small pre-transformed draws with two or more threads are walked by every
+// participant for the tile rows it owns (the owned batch, renderer.h): each
+// pixel must still end as the last draw over it left it, for draws inside a
+// tile row, across two rows, partly off the target and overlapping each other.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "support/readback.h"
+#include "support/scoped_thread_count.h"
+#include "support/test_device.h"
+
+namespace d3d8cpu::test {
+namespace {
+
+constexpr int kWidth = 256, kHeight = 200;  // tile rows of 64: the last one partly on the target
+
+struct Vertex {
+    float x, y, z, rhw;
+    DWORD color;
+};
+constexpr DWORD kFvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE;
+
+struct Quad {
+    int x, y, size;
+    DWORD color;
+};
+
+// Squares of several sizes, overlapping, some over a tile row's edge (y 60
+// to 70 crosses 64), some partly off the target.
+std::vector<Quad> quads() {
+    std::vector<Quad> q;
+    uint32_t seed = 777;
+    auto next = [&](uint32_t range) {
+        seed = seed * 1103515245u + 12345u;
+        return int((seed >> 8) % range);
+    };
+    for (int i = 0; i < 1500; ++i) {
+        const int size = 2 + next(i % 3 == 0 ? 40 : 10);
+        const int x = next(kWidth + 16) - 8, y = next(kHeight + 16) - 8;
+        q.push_back({x, y, size, 0xFF000000u | DWORD(next(0x1000000))});
+        if (i % 7 == 0) q.push_back({x + 3, 60 + next(8), 2 + next(10), 0xFF000000u | DWORD(next(0x1000000))});
+    }
+    return q;
+}
+
+// The expected picture: pixel centres at integer coordinates, so a square
+// [x, x + size) covers pixels x .. x + size - 1 (the top-left rule: its left
+// and top edges are in, its right and bottom out), the last square wins.
+std::vector<uint32_t> expected(const std::vector<Quad>& q) {
+    std::vector<uint32_t> image(size_t(kWidth) * kHeight, 0xFF102030u);
+    for (const Quad& s : q)
+        for (int y = std::max(s.y, 0); y < std::min(s.y + s.size, kHeight); ++y)
+            for (int x = std::max(s.x, 0); x < std::min(s.x + s.size, kWidth); ++x) image[size_t(y) * kWidth + x] = s.color;
+    return image;
+}
+
+std::vector<uint32_t> render(unsigned threads, const std::vector<Quad>& q) {
+    support::ScopedThreadCount count(threads);
+    support::DeviceOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    support::TestDevice device(options);
+    if (!device) {
+        ADD_FAILURE() << "CreateDevice failed";
+        return {};
+    }
+    IDirect3DDevice8* d = device.get();
+    d->SetVertexShader(kFvf);
+    d->SetRenderState(D3DRS_LIGHTING, FALSE);
+    d->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    d->SetRenderState(D3DRS_ZENABLE, D3DZB_FALSE);
+    d->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    d->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_DIFFUSE);
+    EXPECT_EQ(d->Clear(0, nullptr, D3DCLEAR_TARGET, 0xFF102030u, 1.0f, 0), D3D_OK);
+    EXPECT_EQ(d->BeginScene(), D3D_OK);
+    for (size_t i = 0; i < q.size(); ++i) {
+        // A state change every few squares: runs of draws merge, and the
+        // runs are separate draws of the batch.
+        if (i % 5 == 0) d->SetRenderState(D3DRS_TEXTUREFACTOR, (i / 5) % 2 ? 0xFF00FF00u : 0xFF0000FFu);
+        const float x0 = float(q[i].x), y0 = float(q[i].y), x1 = x0 + float(q[i].size), y1 = y0 + float(q[i].size);
+        const Vertex v[4] = {{x0, y0, 0.5f, 1, q[i].color},
+                             {x1, y0, 0.5f, 1, q[i].color},
+                             {x0, y1, 0.5f, 1, q[i].color},
+                             {x1, y1, 0.5f, 1, q[i].color}};
+        EXPECT_EQ(d->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof(Vertex)), D3D_OK);
+    }
+    EXPECT_EQ(d->EndScene(), D3D_OK);
+    return support::renderTargetImage(d).argb;
+}
+
+TEST(ThreadOwned, LastSquareOverEachPixelWins) {
+    const std::vector<Quad> q = quads();
+    const std::vector<uint32_t> want = expected(q);
+    for (unsigned threads : {1u, 2u, 3u, 8u}) {
+        const std::vector<uint32_t> image = render(threads, q);
+        ASSERT_EQ(image.size(), want.size());
+        size_t differing = 0, first = 0;
+        for (size_t i = 0; i < image.size(); ++i) {
+            if (image[i] != want[i] && differing++ == 0) first = i;
+        }
+        EXPECT_EQ(differing, 0u) << threads << " threads; first at (" << first % kWidth << ", " << first / kWidth
+                                 << "): " << std::hex << image[first] << " against " << want[first];
+    }
+}
+
+}  // namespace
+}  // namespace d3d8cpu::test
