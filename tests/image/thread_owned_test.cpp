@@ -26,6 +26,8 @@ constexpr DWORD kFvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE;
 struct Quad {
     int x, y, size;
     DWORD color;
+    bool merges = false;  // beside the one before, no state change between: one draw with it
+    bool grid = false;    // the whole target in 4x4 cells, a big (parted) draw the small ones queue behind
 };
 
 // Squares of several sizes, overlapping, some over a tile row's edge (y 60
@@ -38,9 +40,13 @@ std::vector<Quad> quads() {
         return int((seed >> 8) % range);
     };
     for (int i = 0; i < 1500; ++i) {
+        if (i % 300 == 0) q.push_back({0, 0, 0, 0xFF000000u | DWORD(next(0x1000000)), false, true});
         const int size = 2 + next(i % 3 == 0 ? 40 : 10);
-        const int x = next(kWidth + 16) - 8, y = next(kHeight + 16) - 8;
-        q.push_back({x, y, size, 0xFF000000u | DWORD(next(0x1000000))});
+        // Every eighth square beside the one before (they merge).
+        const bool merges = i % 8 == 6 && !q.empty();
+        const int x = merges ? q.back().x + q.back().size : next(kWidth + 16) - 8;
+        const int y = merges ? q.back().y : next(kHeight + 16) - 8;
+        q.push_back({x, y, size, 0xFF000000u | DWORD(next(0x1000000)), merges});
         if (i % 7 == 0) q.push_back({x + 3, 60 + next(8), 2 + next(10), 0xFF000000u | DWORD(next(0x1000000))});
     }
     return q;
@@ -51,9 +57,11 @@ std::vector<Quad> quads() {
 // and top edges are in, its right and bottom out), the last square wins.
 std::vector<uint32_t> expected(const std::vector<Quad>& q) {
     std::vector<uint32_t> image(size_t(kWidth) * kHeight, 0xFF102030u);
-    for (const Quad& s : q)
+    for (const Quad& s : q) {
+        if (s.grid) std::fill(image.begin(), image.end(), s.color);
         for (int y = std::max(s.y, 0); y < std::min(s.y + s.size, kHeight); ++y)
             for (int x = std::max(s.x, 0); x < std::min(s.x + s.size, kWidth); ++x) image[size_t(y) * kWidth + x] = s.color;
+    }
     return image;
 }
 
@@ -74,12 +82,33 @@ std::vector<uint32_t> render(unsigned threads, const std::vector<Quad>& q) {
     d->SetRenderState(D3DRS_ZENABLE, D3DZB_FALSE);
     d->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
     d->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_DIFFUSE);
+    d->SetTextureStageState(0, D3DTSS_ALPHAOP, D3DTOP_SELECTARG1);
+    d->SetTextureStageState(0, D3DTSS_ALPHAARG1, D3DTA_DIFFUSE);
     EXPECT_EQ(d->Clear(0, nullptr, D3DCLEAR_TARGET, 0xFF102030u, 1.0f, 0), D3D_OK);
     EXPECT_EQ(d->BeginScene(), D3D_OK);
+    // Two textures the colour operation does not read, set in turn: each
+    // keeps its pixel version, so the renderer's per-draw objects stay.
+    IDirect3DTexture8* textures[2] = {};
+    for (IDirect3DTexture8*& t : textures)
+        EXPECT_EQ(d->CreateTexture(4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &t), D3D_OK);
+    bool which = false;
     for (size_t i = 0; i < q.size(); ++i) {
-        // A state change every few squares: runs of draws merge, and the
-        // runs are separate draws of the batch.
-        if (i % 5 == 0) d->SetRenderState(D3DRS_TEXTUREFACTOR, (i / 5) % 2 ? 0xFF00FF00u : 0xFF0000FFu);
+        // A texture switch (that changes no pixel) between squares far apart,
+        // so that each is a draw of its own (small enough to be walked by
+        // its rows' owners); runs of squares side by side merge into one.
+        if (q[i].grid) {
+            std::vector<Vertex> cells;
+            for (int y = 0; y < kHeight; y += 4)
+                for (int x = 0; x < kWidth; x += 4) {
+                    const float x0 = float(x), y0 = float(y), x1 = x0 + 4, y1 = y0 + 4;
+                    const DWORD c = q[i].color;
+                    cells.insert(cells.end(), {{x0, y0, 0.5f, 1, c}, {x1, y0, 0.5f, 1, c}, {x0, y1, 0.5f, 1, c},
+                                               {x1, y0, 0.5f, 1, c}, {x1, y1, 0.5f, 1, c}, {x0, y1, 0.5f, 1, c}});
+                }
+            EXPECT_EQ(d->DrawPrimitiveUP(D3DPT_TRIANGLELIST, UINT(cells.size() / 3), cells.data(), sizeof(Vertex)), D3D_OK);
+            continue;
+        }
+        if (!q[i].merges) d->SetTexture(0, textures[which = !which]);
         const float x0 = float(q[i].x), y0 = float(q[i].y), x1 = x0 + float(q[i].size), y1 = y0 + float(q[i].size);
         const Vertex v[4] = {{x0, y0, 0.5f, 1, q[i].color},
                              {x1, y0, 0.5f, 1, q[i].color},
@@ -88,6 +117,9 @@ std::vector<uint32_t> render(unsigned threads, const std::vector<Quad>& q) {
         EXPECT_EQ(d->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, v, sizeof(Vertex)), D3D_OK);
     }
     EXPECT_EQ(d->EndScene(), D3D_OK);
+    d->SetTexture(0, nullptr);
+    for (IDirect3DTexture8* t : textures)
+        if (t) t->Release();
     return support::renderTargetImage(d).argb;
 }
 
