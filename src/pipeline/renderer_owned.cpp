@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "pipeline/primitive/primitive_assembly.h"
+#include "pipeline/raster/fixed_point.h"
 #include "pipeline/raster/setup.h"
 #include "pipeline/raster/tile_rasterizer.h"
 #include "pipeline/renderer.h"
@@ -18,10 +19,6 @@ namespace {
 // primitives than this, over at most two tile rows, join the owned batch.
 constexpr int64_t kOwnedPixels = 4 * int64_t(raster::kTileSize) * raster::kTileSize;
 constexpr uint32_t kOwnedPrimitives = 1024;
-// Pixels beyond the vertices' bounds that set-up's bounds may reach (sample
-// offsets, the fixed-point rounding): a draw is walked for a row it misses
-// rather than skipped for one it touches.
-constexpr float kRowMargin = 2.0f;
 // An owned batch renders once it holds this many draws and its owners'
 // draw-rows differ by at most an eighth of them (ownedBalanced); the queue
 // renders it at DrawQueue::kOwnedBatchDraws in any case.
@@ -88,9 +85,21 @@ bool Renderer::prepareOwned(const DrawCall& draw) {
         return false;
     RawBounds b;
     if (!rawBounds(draw, b) || double(b.right - b.left) * double(b.bottom - b.top) > double(kOwnedPixels)) return false;
+    // The pixel rows the draw's triangles may cover. Set-up rounds y to the
+    // nearest 1/256 pixel, so a vertex's fixed-point y lies in
+    // [ceil(256 y - 1/2), floor(256 y + 1/2)]; a sample (pixel centre p plus
+    // an offset of at most `margin`) is covered only at or below the
+    // topmost vertex and strictly above the bottommost one: there the
+    // boundary is a bottom edge or a vertex on a right edge, which the
+    // top-left rule leaves out. So quads on tile-row boundaries (small_draws)
+    // lie in one row, and a draw is never skipped for a row it covers.
+    const double margin = raster::sampleMargin(draw.raster), scale = raster::kSubPixelScale;
+    const double lowest = std::ceil(double(b.top) * scale - 0.5) - margin;      // p * 256 >= lowest
+    const double highest = std::floor(double(b.bottom) * scale + 0.5) + margin;  // p * 256 < highest
+    const double firstPixel = std::ceil(lowest / scale), lastPixel = std::ceil(highest / scale) - 1;
     const int32_t tileRows = int32_t((draw.output.color.height + raster::kTileSize - 1) >> raster::kTileShift);
-    int32_t rowFirst = std::max(int32_t(std::floor((b.top - kRowMargin) / float(raster::kTileSize))), 0);
-    int32_t rowLast = std::min(int32_t(std::floor((b.bottom + kRowMargin) / float(raster::kTileSize))), tileRows - 1);
+    int32_t rowFirst = std::max(int32_t(std::floor(firstPixel / raster::kTileSize)), 0);
+    int32_t rowLast = std::min(int32_t(std::floor(lastPixel / raster::kTileSize)), tileRows - 1);
     if (rowLast - rowFirst > 1) return false;
     if (rowFirst > rowLast) rowFirst = 0, rowLast = -1;  // off the target: nothing to walk
 

@@ -24,14 +24,15 @@ struct Vertex {
 constexpr DWORD kFvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE;
 
 struct Quad {
-    int x, y, size;
+    int x, y, size;  // quarter pixels: edges between pixel centres as well as on them
     DWORD color;
     bool merges = false;  // beside the one before, no state change between: one draw with it
     bool grid = false;    // the whole target in 4x4 cells, a big (parted) draw the small ones queue behind
 };
 
 // Squares of several sizes, overlapping, some over a tile row's edge (y 60
-// to 70 crosses 64), some partly off the target.
+// to 70 crosses 64), some partly off the target, their edges on quarter
+// pixels (some on pixel centres, some on a tile row's first or last one).
 std::vector<Quad> quads() {
     std::vector<Quad> q;
     uint32_t seed = 777;
@@ -41,26 +42,36 @@ std::vector<Quad> quads() {
     };
     for (int i = 0; i < 1500; ++i) {
         if (i % 300 == 0) q.push_back({0, 0, 0, 0xFF000000u | DWORD(next(0x1000000)), false, true});
-        const int size = 2 + next(i % 3 == 0 ? 40 : 10);
+        const int size = 8 + next(i % 3 == 0 ? 160 : 40);
         // Every eighth square beside the one before (they merge).
         const bool merges = i % 8 == 6 && !q.empty();
-        const int x = merges ? q.back().x + q.back().size : next(kWidth + 16) - 8;
-        const int y = merges ? q.back().y : next(kHeight + 16) - 8;
+        const int x = merges ? q.back().x + q.back().size : next(4 * kWidth + 64) - 32;
+        const int y = merges ? q.back().y : next(4 * kHeight + 64) - 32;
         q.push_back({x, y, size, 0xFF000000u | DWORD(next(0x1000000)), merges});
-        if (i % 7 == 0) q.push_back({x + 3, 60 + next(8), 2 + next(10), 0xFF000000u | DWORD(next(0x1000000))});
+        if (i % 7 == 0) q.push_back({x + 12, 4 * 60 + next(32), 8 + next(40), 0xFF000000u | DWORD(next(0x1000000))});
+    }
+    // Last, so that nothing covers them: squares ending a quarter pixel
+    // either side of a tile row's first pixel centre, or starting a quarter
+    // pixel either side of its last.
+    for (int k = 0; k < 24; ++k) {
+        const int row = 4 * 64 * (1 + k % 2), offset = (k / 2) % 3 - 1;  // -1, 0, +1 quarter
+        const int y = k < 12 ? row + offset - 16 : row - 4 + offset;
+        q.push_back({4 * (10 * k + 3), y, 16, 0xFF000000u | DWORD(next(0x1000000))});
     }
     return q;
 }
 
 // The expected picture: pixel centres at integer coordinates, so a square
-// [x, x + size) covers pixels x .. x + size - 1 (the top-left rule: its left
-// and top edges are in, its right and bottom out), the last square wins.
+// [x, x + size) covers the pixels whose centre p has x <= p < x + size (the
+// top-left rule: its left and top edges are in, its right and bottom out;
+// quarter pixels are exact in set-up's 1/256), the last square wins.
 std::vector<uint32_t> expected(const std::vector<Quad>& q) {
     std::vector<uint32_t> image(size_t(kWidth) * kHeight, 0xFF102030u);
     for (const Quad& s : q) {
         if (s.grid) std::fill(image.begin(), image.end(), s.color);
-        for (int y = std::max(s.y, 0); y < std::min(s.y + s.size, kHeight); ++y)
-            for (int x = std::max(s.x, 0); x < std::min(s.x + s.size, kWidth); ++x) image[size_t(y) * kWidth + x] = s.color;
+        auto first = [](int quarters) { return std::max((quarters + 3 + 4 * 64) / 4 - 64, 0); };  // ceil(quarters / 4), at least 0
+        for (int y = first(s.y); y < std::min(first(s.y + s.size), kHeight); ++y)
+            for (int x = first(s.x); x < std::min(first(s.x + s.size), kWidth); ++x) image[size_t(y) * kWidth + x] = s.color;
     }
     return image;
 }
@@ -109,7 +120,8 @@ std::vector<uint32_t> render(unsigned threads, const std::vector<Quad>& q) {
             continue;
         }
         if (!q[i].merges) d->SetTexture(0, textures[which = !which]);
-        const float x0 = float(q[i].x), y0 = float(q[i].y), x1 = x0 + float(q[i].size), y1 = y0 + float(q[i].size);
+        const float x0 = float(q[i].x) / 4, y0 = float(q[i].y) / 4, x1 = float(q[i].x + q[i].size) / 4,
+                    y1 = float(q[i].y + q[i].size) / 4;
         const Vertex v[4] = {{x0, y0, 0.5f, 1, q[i].color},
                              {x1, y0, 0.5f, 1, q[i].color},
                              {x0, y1, 0.5f, 1, q[i].color},
