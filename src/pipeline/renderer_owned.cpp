@@ -45,10 +45,15 @@ bool rawBounds(const DrawCall& draw, RawBounds& b) {
     if (stream.data == nullptr || stream.size < need) return false;
     const uint64_t readable = stream.stride == 0 ? UINT64_MAX : (stream.size - need) / stream.stride + 1;
     const uint64_t needed = verticesForPrimitives(input.primitiveType, input.primitiveCount);
+    // NaN and huge values (which min and max would pass over) send the
+    // draw the other way.
+    constexpr float kFar = 1e7f;
+    bool finite = true;
     auto add = [&](uint64_t v) {
         if (v >= readable) return;  // geometry drops the primitives of such a vertex
         float xy[2];
         std::memcpy(xy, stream.data + v * stream.stride + el.offset, sizeof xy);
+        finite = finite && std::fabs(xy[0]) <= kFar && std::fabs(xy[1]) <= kFar;
         b.left = std::min(b.left, xy[0]);
         b.right = std::max(b.right, xy[0]);
         b.top = std::min(b.top, xy[1]);
@@ -57,24 +62,38 @@ bool rawBounds(const DrawCall& draw, RawBounds& b) {
     if (input.indices.indexSize != 0) {
         const IndexInput& ii = input.indices;
         if (ii.data == nullptr || ii.count < needed) return false;
-        for (uint64_t i = 0; i < needed; ++i) {
-            uint32_t raw = 0;
-            if (ii.indexSize == 4) {
-                std::memcpy(&raw, ii.data + 4 * i, 4);
-            } else {
+        auto index = [&](uint64_t i) {
+            if (ii.indexSize == 2) {
                 uint16_t r16;
                 std::memcpy(&r16, ii.data + 2 * i, 2);
-                raw = r16;
+                return uint32_t(r16);
             }
-            const int64_t v = input.baseVertexIndex + int64_t(raw);
-            if (v >= 0) add(uint64_t(v));
+            uint32_t r32;
+            std::memcpy(&r32, ii.data + 4 * i, 4);
+            return r32;
+        };
+        // The index range, then its vertices in turn (a merged draw's
+        // indices reference every vertex of theirs); the indices one by one
+        // where the range is much larger than what they reference.
+        uint32_t lo = UINT32_MAX, hi = 0;
+        for (uint64_t i = 0; i < needed; ++i) {
+            const uint32_t raw = index(i);
+            lo = std::min(lo, raw);
+            hi = std::max(hi, raw);
+        }
+        if (needed != 0 && uint64_t(hi - lo) < 2 * needed) {
+            const int64_t first = std::max<int64_t>(input.baseVertexIndex + lo, 0), last = input.baseVertexIndex + hi;
+            for (int64_t v = first; v <= last; ++v) add(uint64_t(v));
+        } else {
+            for (uint64_t i = 0; i < needed; ++i) {
+                const int64_t v = input.baseVertexIndex + int64_t(index(i));
+                if (v >= 0) add(uint64_t(v));
+            }
         }
     } else {
         for (uint64_t i = 0; i < needed; ++i) add(uint64_t(input.firstVertex) + i);
     }
-    // NaN fails both comparisons; an empty draw (no readable vertex) too.
-    constexpr float kFar = 1e7f;
-    return b.left >= -kFar && b.right <= kFar && b.top >= -kFar && b.bottom <= kFar;
+    return finite && b.left <= b.right;  // and some vertex readable
 }
 
 }  // namespace
