@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <climits>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -195,7 +196,7 @@ private:
     // span, per owner the draw-rows it holds (ownedBalanced), and each
     // participant's memory (a heap block each: no line shared).
     std::vector<OwnedDraw> m_owned;
-    int32_t m_ownedRowFirst = 0, m_ownedRowLast = -1;
+    int32_t m_ownedRowFirst = INT32_MAX, m_ownedRowLast = -1;  // first > last: no row
     std::vector<uint32_t> m_ownerRows;
     std::vector<std::unique_ptr<Owner>> m_owners;
     struct {

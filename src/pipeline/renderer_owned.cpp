@@ -1,8 +1,8 @@
-// Batches of small pre-transformed draws sorted first (renderer.h, "the owned
-// batch"): the render thread finds each draw's per-draw objects, then every
-// participant walks the batch for the tile rows it owns, with its own
-// geometry, set-up and bins, and renders those rows' tiles.
+// The owned batch (renderer.h): small pre-transformed draws whose per-draw
+// objects the render thread finds, then walked by every participant for the
+// tile rows it owns, with its own geometry, set-up and bins.
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 
@@ -146,10 +146,11 @@ bool Renderer::prepareOwned(const DrawCall& draw) {
     m_fused[m_fusedLast].batch = m_batchSerial;
 
     if (m_owned.empty()) {
-        m_ownedRowFirst = rowFirst;
-        m_ownedRowLast = rowLast;
+        m_ownedRowFirst = INT32_MAX;
+        m_ownedRowLast = -1;
         m_ownerRows.assign(m_pool->participants(), 0);
-    } else if (rowFirst <= rowLast) {
+    }
+    if (rowFirst <= rowLast) {
         m_ownedRowFirst = std::min(m_ownedRowFirst, rowFirst);
         m_ownedRowLast = std::max(m_ownedRowLast, rowLast);
     }
