@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "support/readback.h"
-#include "support/scoped_thread_count.h"
 #include "support/test_device.h"
 
 namespace d3d8cpu::test {
@@ -71,11 +70,7 @@ IDirect3DTexture8* makeTexture(IDirect3DDevice8* device, unsigned k) {
 }
 
 std::vector<uint32_t> render(unsigned threads) {
-    support::ScopedThreadCount count(threads);
-    support::DeviceOptions options;
-    options.width = kWidth;
-    options.height = kHeight;
-    support::TestDevice device(options);
+    support::TestDevice device({.width = kWidth, .height = kHeight, .threads = threads});
     if (!device) {
         ADD_FAILURE() << "CreateDevice failed";
         return {};

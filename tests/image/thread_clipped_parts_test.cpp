@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "support/readback.h"
-#include "support/scoped_thread_count.h"
 #include "support/test_device.h"
 
 namespace d3d8cpu::test {
@@ -58,12 +57,7 @@ void setCamera(IDirect3DDevice8* device) {
 }
 
 std::vector<uint32_t> render(unsigned threads, D3DFILLMODE fill) {
-    support::ScopedThreadCount count(threads);
-    support::DeviceOptions options;
-    options.width = kWidth;
-    options.height = kHeight;
-    options.format = D3DFMT_X8R8G8B8;
-    support::TestDevice device(options);
+    support::TestDevice device({.width = kWidth, .height = kHeight, .format = D3DFMT_X8R8G8B8, .threads = threads});
     if (!device) {
         ADD_FAILURE() << "CreateDevice failed";
         return {};
@@ -147,11 +141,7 @@ INSTANTIATE_TEST_SUITE_P(Fill, ThreadClippedParts, ::testing::Values(D3DFILL_SOL
 // identity transforms clip space is the position with w = 1: RIGHT x > 1,
 // TOP y > 1, BACK z > 1, FRONT z < 0 (the documented planes).
 D3DCLIPSTATUS8 bigDrawClipStatus(unsigned threads) {
-    support::ScopedThreadCount count(threads);
-    support::DeviceOptions options;
-    options.width = 64;
-    options.height = 64;
-    support::TestDevice device(options);
+    support::TestDevice device({.width = 64, .height = 64, .threads = threads});
     if (!device) {
         ADD_FAILURE() << "CreateDevice failed";
         return {};

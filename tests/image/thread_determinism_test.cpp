@@ -24,13 +24,11 @@ constexpr UINT kBenchWidth = 384, kBenchHeight = 256;
 // One frame of a bench scene as d3d8-bench draws it (two frames, so that state
 // carried from frame to frame is covered); empty when the scene skips.
 png::Image benchFrame(const std::string& name, unsigned threads, std::string& skipped) {
-    support::ScopedThreadCount count(threads);
-    support::DeviceOptions options;
-    options.width = kBenchWidth;
-    options.height = kBenchHeight;
-    options.format = D3DFMT_X8R8G8B8;
-    options.behavior = D3DCREATE_HARDWARE_VERTEXPROCESSING;
-    support::TestDevice device(options);
+    support::TestDevice device({.width = kBenchWidth,
+                                .height = kBenchHeight,
+                                .format = D3DFMT_X8R8G8B8,
+                                .behavior = D3DCREATE_HARDWARE_VERTEXPROCESSING,
+                                .threads = threads});
     if (!device) {
         ADD_FAILURE() << "CreateDevice failed";
         return {};

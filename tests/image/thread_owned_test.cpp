@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "support/readback.h"
-#include "support/scoped_thread_count.h"
 #include "support/test_device.h"
 
 namespace d3d8cpu::test {
@@ -77,11 +76,7 @@ std::vector<uint32_t> expected(const std::vector<Quad>& q) {
 }
 
 std::vector<uint32_t> render(unsigned threads, const std::vector<Quad>& q) {
-    support::ScopedThreadCount count(threads);
-    support::DeviceOptions options;
-    options.width = kWidth;
-    options.height = kHeight;
-    support::TestDevice device(options);
+    support::TestDevice device({.width = kWidth, .height = kHeight, .threads = threads});
     if (!device) {
         ADD_FAILURE() << "CreateDevice failed";
         return {};

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <optional>
+
+#include "scoped_thread_count.h"
 
 namespace d3d8cpu::support {
 
@@ -27,6 +30,8 @@ TestDevice::TestDevice(const DeviceOptions& options) {
     m_d3d = Direct3DCreate8(D3D_SDK_VERSION);
     if (m_d3d == nullptr) return;
     D3DPRESENT_PARAMETERS parameters = presentParameters(options);
+    std::optional<ScopedThreadCount> threads;
+    if (options.threads != 0) threads.emplace(options.threads);
     m_result = m_d3d->CreateDevice(D3DADAPTER_DEFAULT, options.deviceType, nullptr, options.behavior, &parameters,
                                    &m_device);
     if (FAILED(m_result)) m_device = nullptr;

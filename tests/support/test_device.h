@@ -21,6 +21,9 @@ struct DeviceOptions {
     BOOL windowed = TRUE;  // FALSE: fullscreen in a display mode of the back buffer's size and format
     DWORD behavior = D3DCREATE_SOFTWARE_VERTEXPROCESSING;
     D3DDEVTYPE deviceType = D3DDEVTYPE_HAL;  // REF: the generic kernels on one thread
+    // Non-zero: D3D8CPU_THREADS while the device is created (it reads the
+    // variable once, then), for the tests that compare thread counts.
+    unsigned threads = 0;
 };
 
 // The presentation parameters `options` describe.
