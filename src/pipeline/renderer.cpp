@@ -229,6 +229,20 @@ const kernels::FusedFill* Renderer::fusedFillFor(const DrawCall& draw, const ras
     return e.fill ? &*e.fill : nullptr;
 }
 
+Renderer::DrawObjects Renderer::drawObjectsFor(const DrawCall& draw, const VertexLayout& layout) {
+    const raster::DrawInterpolation& interpolation = interpolationFor(layout, draw.raster);
+    // The pixel shading (kept while the pixel version is known: the draw's
+    // pixel state is then not read at all) and D3DRS_WRAPn.
+    PixelEntry& pixel = pixelFor(draw);
+    const output::OutputStage& output = outputStageFor(draw);
+    const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);
+    m_interpolation.batch = m_batchSerial;
+    pixel.batch = m_batchSerial;
+    m_output.batch = m_batchSerial;
+    m_fused[m_fusedLast].batch = m_batchSerial;
+    return {interpolation, pixel, output, fused};
+}
+
 void Renderer::forEachBand(uint32_t count, void (*rows)(void*, uint32_t, uint32_t), void* context) {
     // Below this many rows one thread does it: a wake-up costs more.
     constexpr uint32_t kMinParallelRows = 64;
@@ -264,9 +278,7 @@ DrawOutcome Renderer::draw(const DrawCall& draw) {
 bool Renderer::joins(const DrawCall& draw, unsigned parts) const {
     if (m_batch.empty()) return true;
     const OutputState& batch = m_batch.front().draw->output;
-    return m_partsUsed + parts <= kBatchParts && draw.output.color.memory == batch.color.memory &&
-           draw.output.color.offset == batch.color.offset && draw.output.depthStencil.memory == batch.depthStencil.memory &&
-           draw.output.depthStencil.offset == batch.depthStencil.offset;
+    return m_partsUsed + parts <= kBatchParts && sameTargets(draw.output, batch);
 }
 
 namespace {
@@ -312,16 +324,9 @@ DrawOutcome Renderer::prepare(const DrawCall& draw) {
     // The per-draw objects, found in (or added to) the renderer's caches; an
     // entry replaced that the batch uses renders the batch first (the
     // geometry above is not the batch's), so these come before set-up.
-    const raster::DrawInterpolation& interpolation = interpolationFor(m_primitives.layout, draw.raster);
-    // The pixel shading (kept while the pixel version is known: the draw's
-    // pixel state is then not read at all) and D3DRS_WRAPn.
-    PixelEntry& pixel = pixelFor(draw);
-    const output::OutputStage& output = outputStageFor(draw);
-    const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);  // null: the batch path
-    m_interpolation.batch = m_batchSerial;
-    pixel.batch = m_batchSerial;
-    m_output.batch = m_batchSerial;
-    m_fused[m_fusedLast].batch = m_batchSerial;
+    const DrawObjects objects = drawObjectsFor(draw, m_primitives.layout);
+    const raster::DrawInterpolation& interpolation = objects.interpolation;
+    const PixelEntry& pixel = objects.pixel;
     const PixelState* wrap = pixel.wrap ? &pixel.state : nullptr;
 
     while (m_parts.size() < m_partsUsed + parts) m_parts.push_back(std::make_unique<Part>());
@@ -370,7 +375,8 @@ DrawOutcome Renderer::prepare(const DrawCall& draw) {
     if (empty) return outcome;  // nothing to render: the draw does not join
 
     // Kernels chosen once per draw (or kept from the draw before), shared read-only.
-    m_batch.push_back(BatchDraw{&draw, m_partsUsed, parts, m_primitives.layout, {&*pixel.shading, &output}, fused});
+    m_batch.push_back(
+        BatchDraw{&draw, m_partsUsed, parts, m_primitives.layout, {&*pixel.shading, &objects.output}, objects.fused});
     for (unsigned p = 0; p < parts; ++p) m_partDraw.push_back(uint32_t(m_batch.size() - 1));
     m_partsUsed += parts;
     m_batchBytes += bytes;

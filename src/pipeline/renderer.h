@@ -169,6 +169,20 @@ private:
         bool wrap = false;  // a stage has D3DRS_WRAPn coordinate wrapping
     };
     PixelEntry& pixelFor(const DrawCall& draw);
+    // The four above for one draw, each marked as the current batch's (kept
+    // until it is rendered): what both batch paths look up per draw.
+    struct DrawObjects {
+        const raster::DrawInterpolation& interpolation;
+        PixelEntry& pixel;
+        const output::OutputStage& output;
+        const kernels::FusedFill* fused;  // null: every primitive through the batch path
+    };
+    DrawObjects drawObjectsFor(const DrawCall& draw, const VertexLayout& layout);
+    // The same render target and depth buffer (a batch's tiles are theirs).
+    static bool sameTargets(const OutputState& a, const OutputState& b) {
+        return a.color.memory == b.color.memory && a.color.offset == b.color.offset &&
+               a.depthStencil.memory == b.depthStencil.memory && a.depthStencil.offset == b.depthStencil.offset;
+    }
     const output::OutputStage& outputStageFor(const DrawCall& draw);
     const kernels::FusedFill* fusedFillFor(const DrawCall& draw, const raster::DrawInterpolation& interpolation);
 

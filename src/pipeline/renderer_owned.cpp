@@ -124,26 +124,14 @@ bool Renderer::prepareOwned(const DrawCall& draw) {
 
     // Another path's draws, or another target, render first.
     if (!m_batch.empty()) flush();
-    if (!m_owned.empty()) {
-        const OutputState& batch = m_owned.front().draw->output;
-        if (draw.output.color.memory != batch.color.memory || draw.output.color.offset != batch.color.offset ||
-            draw.output.depthStencil.memory != batch.depthStencil.memory ||
-            draw.output.depthStencil.offset != batch.depthStencil.offset)
-            flush();
-    }
+    if (!m_owned.empty() && !sameTargets(draw.output, m_owned.front().draw->output)) flush();
     // The per-draw objects (an entry replaced that the batch uses renders
     // the batch first); the layout is the vertex stage's, kept from draw to
     // draw by the render thread's own TnlSetupCache.
     const VertexLayout& layout =
         m_geometry.tnl.setup(draw.input, draw.vertex, draw.primitive, draw.versions.geometry).layout;
-    const raster::DrawInterpolation& interpolation = interpolationFor(layout, draw.raster);
-    PixelEntry& pixel = pixelFor(draw);
-    const output::OutputStage& output = outputStageFor(draw);
-    const kernels::FusedFill* fused = fusedFillFor(draw, interpolation);
-    m_interpolation.batch = m_batchSerial;
-    pixel.batch = m_batchSerial;
-    m_output.batch = m_batchSerial;
-    m_fused[m_fusedLast].batch = m_batchSerial;
+    const DrawObjects objects = drawObjectsFor(draw, layout);
+    const PixelEntry& pixel = objects.pixel;
 
     if (m_owned.empty()) {
         m_ownedRowFirst = INT32_MAX;
@@ -155,8 +143,8 @@ bool Renderer::prepareOwned(const DrawCall& draw) {
         m_ownedRowLast = std::max(m_ownedRowLast, rowLast);
     }
     for (int32_t r = rowFirst; r <= rowLast; ++r) ++m_ownerRows[tileRowOwner(uint32_t(r), m_pool->participants())];
-    m_owned.push_back(OwnedDraw{&draw, {&*pixel.shading, &output}, fused, pixel.wrap ? &pixel.state : nullptr, rowFirst,
-                                rowLast});
+    m_owned.push_back(OwnedDraw{&draw, {&*pixel.shading, &objects.output}, objects.fused,
+                                pixel.wrap ? &pixel.state : nullptr, rowFirst, rowLast});
     return true;
 }
 
